@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.20)
+project(lrwalk VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- options ------------------------------------------------------------------------------------
+option(LRWALK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LRWALK_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(LRWALK_NATIVE "Compile for this CPU (-march=native); results may then differ across machines" OFF)
+option(LRWALK_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Floating point: no -ffast-math, no FMA contraction, one documented instruction set, so that a run
+# gives the same bits on every x86-64 machine (docs/ARCHITECTURE.md, "Determinism").
+set(LRWALK_ARCH_FLAGS -march=x86-64-v2)
+if(LRWALK_NATIVE)
+  set(LRWALK_ARCH_FLAGS -march=native)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                    -ffp-contract=off ${LRWALK_ARCH_FLAGS})
+if(LRWALK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies (Debian packages, see scripts/setup.sh) ---------------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+
+# ---- the library --------------------------------------------------------------------------------
+file(GLOB_RECURSE LRWALK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(lrwalk_lib STATIC ${LRWALK_SOURCES})
+target_include_directories(lrwalk_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+# yaml-cpp and Eigen headers are third-party: keep their warnings out of ours.
+target_include_directories(lrwalk_lib SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIR})
+target_link_libraries(lrwalk_lib PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)
+target_compile_definitions(lrwalk_lib PUBLIC LRWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# ---- the command-line tool ----------------------------------------------------------------------
+file(GLOB LRWALK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
+add_executable(lrwalk ${LRWALK_APP_SOURCES})
+target_link_libraries(lrwalk PRIVATE lrwalk_lib CLI11::CLI11)
+
+# ---- tests and benchmarks -----------------------------------------------------------------------
+if(LRWALK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB_RECURSE LRWALK_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
+  add_executable(lrwalk_tests ${LRWALK_TEST_SOURCES})
+  target_link_libraries(lrwalk_tests PRIVATE lrwalk_lib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(lrwalk_tests PRIVATE LRWALK_BINARY="$<TARGET_FILE:lrwalk>")
+  add_dependencies(lrwalk_tests lrwalk)
+  gtest_discover_tests(lrwalk_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(LRWALK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB LRWALK_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/bench/*.cpp)
+  add_executable(lrwalk_bench ${LRWALK_BENCH_SOURCES})
+  target_link_libraries(lrwalk_bench PRIVATE lrwalk_lib benchmark::benchmark)
+endif()

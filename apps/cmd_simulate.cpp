@@ -1,0 +1,5 @@
+#include "commands.hpp"
+namespace lrwalk::app {
+void register_simulate(CLI::App&, Command&) {}
+void register_terrain(CLI::App&, Command&) {}
+}

@@ -1,0 +1,22 @@
+// Registration of the lrwalk subcommands.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace lrwalk::app {
+
+/// The parsed subcommand's action (set by the subcommand's callback).
+struct Command {
+  std::function<int()> run;
+};
+
+void register_simulate(CLI::App& app, Command& cmd);
+void register_terrain(CLI::App& app, Command& cmd);
+
+inline void register_commands(CLI::App& app, Command& cmd) {
+  register_simulate(app, cmd);
+  register_terrain(app, cmd);
+}
+
+}  // namespace lrwalk::app

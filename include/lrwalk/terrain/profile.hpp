@@ -1,0 +1,49 @@
+// A 2D terrain profile: heights on a regular x grid, linear between points (Section 2.2).
+#pragma once
+
+#include <vector>
+
+namespace lrwalk::terrain {
+
+/// Height, slope and the local frame of the ground under one x.
+struct GroundPoint {
+  double height_m;  ///< y of the ground at x
+  double slope;     ///< dy/dx of the segment under x
+};
+
+/// Heights y_i at x_i = x0 + i*dx. Left of x0 and right of the last point the ground continues
+/// flat at the end height. An empty profile is flat ground at y = 0.
+class Profile {
+ public:
+  Profile() = default;
+  Profile(double x0_m, double dx_m, std::vector<double> heights_m);
+
+  /// Flat ground at height y.
+  static Profile flat(double y_m = 0.0);
+
+  /// Height and slope of the segment under x (linear interpolation between points).
+  GroundPoint at(double x_m) const {
+    if (heights_.size() < 2) return {heights_.empty() ? 0.0 : heights_[0], 0.0};
+    const double u = (x_m - x0_) * inv_dx_;
+    if (!(u >= 0.0)) return {heights_.front(), 0.0};  // also catches NaN
+    const auto i = static_cast<std::size_t>(u);
+    if (i + 1 >= heights_.size()) return {heights_.back(), 0.0};
+    const double f = u - static_cast<double>(i);
+    const double slope = (heights_[i + 1] - heights_[i]) * inv_dx_;
+    return {heights_[i] + f * (heights_[i + 1] - heights_[i]), slope};
+  }
+  double height(double x_m) const { return at(x_m).height_m; }
+
+  double x0_m() const { return x0_; }
+  double dx_m() const { return dx_; }
+  double x_end_m() const;
+  const std::vector<double>& heights_m() const { return heights_; }
+
+ private:
+  double x0_ = 0.0;
+  double dx_ = 0.1;
+  double inv_dx_ = 10.0;
+  std::vector<double> heights_;
+};
+
+}  // namespace lrwalk::terrain
