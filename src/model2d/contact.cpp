@@ -23,8 +23,10 @@ ContactPointResult contact_force(const ContactParams& par, const terrain::Profil
     return r;
   }
   r.touching = true;
-  // a point touching down anchors its tangential spring where it is
-  double anchor_x = state.in_contact ? state.anchor_x_m : pos.x();
+  // the point's foot on the ground surface (its projection along the normal)
+  const double surface_x = pos.x() + depth * r.normal.x();
+  // a point touching down anchors its tangential spring where it touched
+  const double anchor_x = state.in_contact ? state.anchor_x_m : surface_x;
   if (commit && !state.in_contact) {
     state.in_contact = true;
     state.anchor_x_m = anchor_x;
@@ -47,7 +49,7 @@ ContactPointResult contact_force(const ContactParams& par, const terrain::Profil
     ft = std::copysign(par.mu_kinetic * fn, ft_trial);
     r.sliding = true;
     // drag the anchor so that the spring alone gives the kinetic force
-    if (commit) state.anchor_x_m = pos.x() + ft / par.kt_N_per_m * r.tangent.x();
+    if (commit) state.anchor_x_m = surface_x + ft / par.kt_N_per_m * r.tangent.x();
   }
   r.normal_force_N = fn;
   r.tangential_force_N = ft;

@@ -105,10 +105,30 @@ Kinematics forward_kinematics(const Model2d& model, const Vec9& q, const Vec9& q
   return k;
 }
 
+double standing_lean_rad(const Model2d& model) {
+  // centre of mass over the middle of the sole: m_u h_u sin(lean) + 2 m_f c_fx = M x_mid
+  const auto& p = model.params;
+  const double ls = p.shank.length_m, lt = p.thigh.length_m;
+  const double mass_height_above_ankle = p.torso.mass_kg * (ls + lt + p.torso.com_m) +
+                                         2 * p.thigh.mass_kg * (ls + lt - p.thigh.com_m) +
+                                         2 * p.shank.mass_kg * (ls - p.shank.com_m);
+  const double x_mid = 0.5 * (model.heel_local_m.x() + model.toe_local_m.x());
+  const double feet_moment = 2 * p.foot.mass_kg * model.foot_com_local_m.x();
+  return std::asin((model.total_mass_kg * x_mid - feet_moment) / mass_height_above_ankle);
+}
+
 State2d standing_state(const Model2d& model, double hip_x_m, double ground_y_m) {
   State2d s;
+  const double lean = standing_lean_rad(model);
+  const double leg = model.params.thigh.length_m + model.params.shank.length_m;
+  // the straight body leans forward (clockwise) at the ankles; feet flat
+  s.q[kTorso] = -lean;
+  s.q[kAnkleL] = s.q[kAnkleR] = lean;
+  // heel and toe each carry a quarter of the weight: they start at their static depth
+  const double depth = model.total_mass_kg * model.params.gravity_mps2 /
+                       (4.0 * model.params.contact.k_N_per_m);
   s.q[kX] = hip_x_m;
-  s.q[kY] = ground_y_m + model.leg_length_m;
+  s.q[kY] = ground_y_m - depth + model.params.foot.ankle_height_m + leg * std::cos(lean);
   return s;
 }
 

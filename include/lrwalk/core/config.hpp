@@ -179,13 +179,19 @@ class YamlWriter {
   YAML::Node node_;
 };
 
-/// Reads a whole document into a config struct (finish() included).
+/// Reads a whole document into a config struct whose fields already hold the values to keep
+/// where the document is silent (finish() included).
 template <class Config>
-Config read_config(const YamlDoc& doc) {
-  Config c{};
+void read_config_into(const YamlDoc& doc, Config& c) {
   YamlReader r(doc, doc.root, "");
   c.visit(r);
   r.finish();
+}
+/// Reads a whole document into a config struct, starting from its defaults.
+template <class Config>
+Config read_config(const YamlDoc& doc) {
+  Config c{};
+  read_config_into(doc, c);
   return c;
 }
 /// The resolved config as YAML text.

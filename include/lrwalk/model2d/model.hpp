@@ -92,8 +92,15 @@ struct Kinematics {
 };
 Kinematics forward_kinematics(const Model2d& model, const Vec9& q, const Vec9& qd);
 
-/// Static standing pose: all joint angles zero, torso upright, feet flat with the soles at
-/// ground height y_ground (hip at y_ground + leg length), at rest.
+/// Forward lean of the standing pose: the angle at the ankles that puts the centre of mass of the
+/// straight body above the middle of the soles (0.05 rad with Table 1), so heel and toe carry
+/// equal loads. An upright body (lean 0) stands with its centre of mass 53 mm in front of the
+/// heels, where the compliant contact lets the feet tilt back and the walker topples backwards.
+double standing_lean_rad(const Model2d& model);
+
+/// Static standing pose (Section 2.6): legs side by side, hips and knees straight, torso in line
+/// with the legs, feet flat at ground height y_ground, the body leaning forward at the ankles by
+/// standing_lean_rad(), heel and toe points at their static penetration depth, at rest.
 State2d standing_state(const Model2d& model, double hip_x_m, double ground_y_m);
 
 }  // namespace lrwalk::model2d

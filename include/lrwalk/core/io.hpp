@@ -1,0 +1,52 @@
+// Output files: written to a temporary name and renamed into place on success, so that a failed
+// or interrupted run never leaves a half-written file; and CSV rows with round-trip precision.
+#pragma once
+
+#include <charconv>
+#include <fstream>
+#include <string>
+#include <string_view>
+
+namespace lrwalk {
+
+/// A file written at `<path>.tmp.<pid>` and renamed to path by commit(). If commit() is never
+/// called (error, exception) the temporary file is removed and path is left untouched.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::ofstream& stream() { return out_; }
+  /// Flushes, closes and renames into place; throws std::runtime_error on an I/O failure.
+  void commit();
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::string tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+/// Writes a whole text file atomically.
+void write_file_atomic(const std::string& path, std::string_view text);
+
+/// Builds one CSV line; numbers use the shortest text that reads back to the same double.
+class CsvRow {
+ public:
+  CsvRow& add(double x);
+  CsvRow& add(long long x);
+  CsvRow& add(int x) { return add(static_cast<long long>(x)); }
+  CsvRow& add(std::string_view s);
+  /// The line with its newline; clears the row for reuse.
+  std::string take();
+
+ private:
+  void sep();
+  std::string line_;
+  int fields_ = 0;
+};
+
+}  // namespace lrwalk

@@ -1,0 +1,72 @@
+#include "lrwalk/core/io.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace lrwalk {
+
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
+  out_.open(tmp_, std::ios::out | std::ios::trunc);
+  if (!out_) throw std::runtime_error("cannot write " + tmp_);
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::remove(tmp_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  if (!out_) throw std::runtime_error("error writing " + tmp_);
+  out_.close();
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp_ + " to " + path_);
+  committed_ = true;
+}
+
+void write_file_atomic(const std::string& path, std::string_view text) {
+  AtomicFile f(path);
+  f.stream() << text;
+  f.commit();
+}
+
+void CsvRow::sep() {
+  if (fields_++ > 0) line_ += ',';
+}
+
+CsvRow& CsvRow::add(double x) {
+  sep();
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  line_.append(buf, r.ptr);
+  return *this;
+}
+
+CsvRow& CsvRow::add(long long x) {
+  sep();
+  char buf[24];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  line_.append(buf, r.ptr);
+  return *this;
+}
+
+CsvRow& CsvRow::add(std::string_view s) {
+  sep();
+  line_ += s;
+  return *this;
+}
+
+std::string CsvRow::take() {
+  std::string s = std::move(line_);
+  s += '\n';
+  line_.clear();
+  fields_ = 0;
+  return s;
+}
+
+}  // namespace lrwalk

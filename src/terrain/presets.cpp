@@ -1,0 +1,79 @@
+// Terrain presets: name -> file -> Terrain2dParams.
+#include "lrwalk/terrain/presets.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include "lrwalk/core/config.hpp"
+#include "lrwalk/core/error.hpp"
+
+namespace lrwalk::terrain {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_yaml_file(const fs::path& p) {
+  std::error_code ec;
+  return p.extension() == ".yaml" && fs::is_regular_file(p, ec);
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& item : items) s += (s.empty() ? "" : ", ") + item;
+  return s.empty() ? "none" : s;
+}
+
+}  // namespace
+
+std::vector<std::string> terrain_preset_dirs() {
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv("LRWALK_TERRAIN_DIR"); env && *env) dirs.emplace_back(env);
+  dirs.emplace_back(LRWALK_SOURCE_DIR "/terrain");
+  return dirs;
+}
+
+std::vector<std::string> list_terrain_presets() {
+  std::vector<std::string> names;
+  for (const auto& dir : terrain_preset_dirs()) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+      if (is_yaml_file(it->path())) names.push_back(it->path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+std::string resolve_terrain_preset(const std::string& name_or_path) {
+  // a path to an existing .yaml file is used as it is
+  if (is_yaml_file(name_or_path)) return name_or_path;
+  // a bare name is looked up in the preset directories, first match wins
+  const bool bare_name = !name_or_path.empty() &&
+                         name_or_path.find('/') == std::string::npos &&
+                         fs::path(name_or_path).extension() != ".yaml";
+  const auto dirs = terrain_preset_dirs();
+  if (bare_name)
+    for (const auto& dir : dirs) {
+      const fs::path p = fs::path(dir) / (name_or_path + ".yaml");
+      if (is_yaml_file(p)) return p.string();
+    }
+  throw InputError("terrain preset", 0, "",
+                   "one of the available presets (" + joined(list_terrain_presets()) +
+                       "; searched " + joined(dirs) + ") or a path to a .yaml file",
+                   "'" + name_or_path + "'");
+}
+
+Terrain2dParams load_terrain_preset(const std::string& name_or_path) {
+  const YamlDoc doc = load_yaml_file(resolve_terrain_preset(name_or_path));
+  auto params = read_config<Terrain2dParams>(doc);  // ranges and unknown keys, with lines
+  if (params.smoothing_points % 2 == 0)
+    throw InputError(doc.file, detail::node_line(doc.root["smoothing"]), "smoothing",
+                     "an odd number of points (a centred window)",
+                     std::to_string(params.smoothing_points));
+  validate(params, doc.file);  // anything the reader cannot see (none today)
+  return params;
+}
+
+}  // namespace lrwalk::terrain
