@@ -61,14 +61,65 @@ void leg_mass_blocks(const Model2d& m, const LegGeometry& g, Mat3& D, Mat32& C) 
   C.row(2) << -g.lever_foot.y(), g.lever_foot.x();
 }
 
+// Absolute link angles (or rates) p = B q, the map of absolute_from_relative() written out here
+// so that the hot path needs no call.
+inline Vec9 absolute(const Vec9& q) {
+  Vec9 p;
+  p[0] = q[kX];
+  p[1] = q[kY];
+  p[2] = q[kTorso];
+  for (int side = 0; side < 2; ++side) {
+    const int j = 3 + 3 * side;
+    p[j] = p[2] + q[j];
+    p[j + 1] = p[j] + q[j + 1];
+    p[j + 2] = p[j + 1] + q[j + 2];
+  }
+  return p;
+}
+
+// LDL^T factor of a symmetric positive definite 3x3 block, D = L diag(d) L^T with L unit lower
+// triangular; 1/d is kept so that the solves multiply.
+struct Ldlt3 {
+  double l10, l20, l21;
+  double inv_d0, inv_d1, inv_d2;
+};
+
+inline Ldlt3 ldlt3(const Mat3& D) {
+  Ldlt3 f;
+  const double d0 = D(0, 0);
+  f.inv_d0 = 1.0 / d0;
+  f.l10 = D(1, 0) * f.inv_d0;
+  f.l20 = D(2, 0) * f.inv_d0;
+  const double d1 = D(1, 1) - f.l10 * D(1, 0);
+  f.inv_d1 = 1.0 / d1;
+  f.l21 = (D(2, 1) - f.l20 * D(1, 0)) * f.inv_d1;
+  const double d2 = D(2, 2) - f.l20 * D(2, 0) - f.l21 * f.l21 * d1;
+  f.inv_d2 = 1.0 / d2;
+  return f;
+}
+
+// y = L^-1 b (forward substitution)
+inline Vec3 forward_substitute(const Ldlt3& f, const Vec3& b) {
+  const double y0 = b[0];
+  const double y1 = b[1] - f.l10 * y0;
+  return {y0, y1, b[2] - f.l20 * y0 - f.l21 * y1};
+}
+
+// x = L^-T z (back substitution)
+inline Vec3 back_substitute(const Ldlt3& f, const Vec3& z) {
+  const double x2 = z[2];
+  const double x1 = z[1] - f.l21 * x2;
+  return {z[0] - f.l10 * x1 - f.l20 * x2, x1, x2};
+}
+
 }  // namespace
 
 void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const Vec9& q,
                        const Vec9& qd, const Joint6& actuator_torque,
                        std::array<ContactPointState, kNumContactPoints>& contact_state, bool commit,
                        const DynamicsOptions& opt, DynamicsEval& out) {
-  const Vec9 p = absolute_from_relative(q);
-  const Vec9 w = absolute_from_relative(qd);  // (x', y', link angular velocities)
+  const Vec9 p = absolute(q);
+  const Vec9 w = absolute(qd);  // (x', y', link angular velocities)
   const double g = m.params.gravity_mps2;
 
   // joint torques: actuators plus soft limits
@@ -147,26 +198,58 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
     }
   }
 
-  // Solve M p'' = Q by eliminating the torso and leg blocks:
-  //   b_k = D_k^-1 (Q_k - C_k a),  (A - sum C_k^T D_k^-1 C_k) a = Q_a - sum C_k^T D_k^-1 Q_k
-  Mat2 S = A - Cb * Cb.transpose() / Db;
-  Vec2 r = Qa - Cb * (Qb / Db);
-  Eigen::Matrix<double, 3, 3> X[2];  // D^-1 [C | Q]
+  // Solve M p'' = Q by eliminating the torso and leg blocks around the hip block a = (x'', y''):
+  //   (A - Cb Cb^T / Db - sum_k C_k^T D_k^-1 C_k) a = Q_a - Cb Qb / Db - sum_k C_k^T D_k^-1 Q_k,
+  //   b_k = D_k^-1 (Q_k - C_k a),  torso'' = (Qb - Cb . a) / Db.
+  // With D_k = L diag(d) L^T, Y = L^-1 C_k and y = L^-1 Q_k: C_k^T D_k^-1 C_k = Y^T diag(1/d) Y,
+  // C_k^T D_k^-1 Q_k = Y^T diag(1/d) y and b_k = L^-T diag(1/d) (y - Y a).
+  const double inv_Db = 1.0 / Db;
+  double s00 = A(0, 0) - Cb.x() * Cb.x() * inv_Db;
+  double s01 = A(0, 1) - Cb.x() * Cb.y() * inv_Db;
+  double s11 = A(1, 1) - Cb.y() * Cb.y() * inv_Db;
+  double r0 = Qa.x() - Cb.x() * (Qb * inv_Db);
+  double r1 = Qa.y() - Cb.y() * (Qb * inv_Db);
+  Ldlt3 f[2];
+  Vec3 Y0[2], Y1[2], y[2];  // L^-1 times the columns of C and Q
   for (int side = 0; side < 2; ++side) {
-    Eigen::Matrix<double, 3, 3> rhs;
-    rhs << C[side], Ql[side];
-    X[side] = D[side].llt().solve(rhs);
-    S.noalias() -= C[side].transpose() * X[side].leftCols<2>();
-    r.noalias() -= C[side].transpose() * X[side].col(2);
+    f[side] = ldlt3(D[side]);
+    Y0[side] = forward_substitute(f[side], C[side].col(0));
+    Y1[side] = forward_substitute(f[side], C[side].col(1));
+    y[side] = forward_substitute(f[side], Ql[side]);
+    const double inv_d[3] = {f[side].inv_d0, f[side].inv_d1, f[side].inv_d2};
+    for (int i = 0; i < 3; ++i) {
+      const double u0 = Y0[side][i] * inv_d[i], u1 = Y1[side][i] * inv_d[i];
+      s00 -= u0 * Y0[side][i];
+      s01 -= u0 * Y1[side][i];
+      s11 -= u1 * Y1[side][i];
+      r0 -= u0 * y[side][i];
+      r1 -= u1 * y[side][i];
+    }
   }
-  const Vec2 a = S.llt().solve(r);
+  // the 2x2 Schur complement is symmetric positive definite: LDL^T by hand
+  const double l = s01 / s00;
+  const double a1 = (r1 - l * r0) / (s11 - l * s01);
+  const double a0 = (r0 - s01 * a1) / s00;
   Vec9 pdd;
-  pdd[0] = a[0];
-  pdd[1] = a[1];
-  pdd[2] = (Qb - Cb.dot(a)) / Db;
-  for (int side = 0; side < 2; ++side)
-    pdd.segment<3>(3 + 3 * side) = X[side].col(2) - X[side].leftCols<2>() * a;
-  out.qdd = relative_from_absolute(pdd);
+  pdd[0] = a0;
+  pdd[1] = a1;
+  pdd[2] = (Qb - Cb.x() * a0 - Cb.y() * a1) * inv_Db;
+  for (int side = 0; side < 2; ++side) {
+    const Vec3 z((y[side][0] - Y0[side][0] * a0 - Y1[side][0] * a1) * f[side].inv_d0,
+                 (y[side][1] - Y0[side][1] * a0 - Y1[side][1] * a1) * f[side].inv_d1,
+                 (y[side][2] - Y0[side][2] * a0 - Y1[side][2] * a1) * f[side].inv_d2);
+    pdd.segment<3>(3 + 3 * side) = back_substitute(f[side], z);
+  }
+  // back to the relative coordinates: q'' = B^-1 p''
+  out.qdd[kX] = pdd[0];
+  out.qdd[kY] = pdd[1];
+  out.qdd[kTorso] = pdd[2];
+  for (int side = 0; side < 2; ++side) {
+    const int j = 3 + 3 * side;
+    out.qdd[j] = pdd[j] - pdd[2];
+    out.qdd[j + 1] = pdd[j + 1] - pdd[j];
+    out.qdd[j + 2] = pdd[j + 2] - pdd[j + 1];
+  }
 }
 
 Mat9 mass_matrix_absolute(const Model2d& m, const Vec9& p) {

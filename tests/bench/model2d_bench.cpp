@@ -1,10 +1,30 @@
 // Speed of the 2D model: ns per simulated step (scripts/bench.sh).
+//
+// One iteration is one step of model2d::step (or one evaluation of the dynamics for the
+// BM_*Eval pair), so the Time column and the per_step counter are the time of one step, and
+// items_per_second counts steps. The cases:
+//   BM_FreeFlightStep/<method>  no ground, no torques, no joint limits, from a tumbling state
+//                               (reset every 0.2 s of simulated time);
+//   BM_StandingStep/<method>    the standing pose on flat ground, all four contact points
+//                               touching, joint limits on, held by the PD pose controller
+//                               (sim::pd_pose_torque, default gains, target = initial angles);
+//   BM_TextbookTmtEval          the textbook TMT (reference_tmt.hpp) for the free-flight state,
+//   BM_FastDynamicsEval         evaluate_dynamics for the same state: the baseline of the same run,
+//                               their ratio is printed below the table.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <string>
+
 #include "lrwalk/model2d/integrator.hpp"
+#include "lrwalk/model2d/reference_tmt.hpp"
+#include "lrwalk/sim/simulation.hpp"
 
 namespace {
+using namespace lrwalk;
 using namespace lrwalk::model2d;
+
+constexpr double kResetAfter_s = 0.2;
 
 State2d flying_state() {
   State2d s;
@@ -13,19 +33,165 @@ State2d flying_state() {
   return s;
 }
 
-void BM_FreeFlightStep(benchmark::State& st) {
+// time per step (an inverted rate: CPU time / iterations, printed with its unit)
+void set_step_counters(benchmark::State& st) {
+  st.SetItemsProcessed(st.iterations());
+  st.counters["per_step"] =
+      benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate |
+                                  benchmark::Counter::kInvert);
+}
+
+void BM_FreeFlightStep(benchmark::State& st, IntegratorMethod method) {
   const Model2d model = make_model(Human2dParams{});
   IntegratorConfig cfg;
-  State2d s = flying_state();
+  cfg.method = method;
+  const State2d start = flying_state();
+  State2d s = start;
   const Joint6 tau = Joint6::Zero();
   for (auto _ : st) {
-    step(model, nullptr, s, tau, cfg, false);
+    if (step(model, nullptr, s, tau, cfg, false) != StepStatus::ok) {
+      st.SkipWithError("free flight diverged");
+      break;
+    }
     benchmark::DoNotOptimize(s.q.data());
-    if (s.t_s > 0.2) s = flying_state();
+    if (s.t_s > kResetAfter_s) s = start;
   }
+  set_step_counters(st);
 }
-BENCHMARK(BM_FreeFlightStep);
+BENCHMARK_CAPTURE(BM_FreeFlightStep, semi_implicit_euler, IntegratorMethod::semi_implicit_euler);
+BENCHMARK_CAPTURE(BM_FreeFlightStep, euler, IntegratorMethod::euler);
+BENCHMARK_CAPTURE(BM_FreeFlightStep, rk4, IntegratorMethod::rk4);
+
+void BM_StandingStep(benchmark::State& st, IntegratorMethod method) {
+  const Model2d model = make_model(Human2dParams{});
+  const terrain::Profile ground = terrain::Profile::flat(0.0);
+  IntegratorConfig cfg;
+  cfg.method = method;
+  const sim::ControllerConfig pd;  // default gains
+  const State2d start = standing_state(model, 0.0, 0.0);
+  const Joint6 target = start.q.segment<kNumJoints>(kHipL);
+  // the case only measures what it says if all four points carry the walker
+  const auto all_touching = [&](const State2d& s) {
+    DynamicsEval ev;
+    auto contacts = s.contacts;
+    evaluate_dynamics(model, &ground, s.q, s.qd, sim::pd_pose_torque(pd, target, s.q, s.qd),
+                      contacts, false, DynamicsOptions{}, ev);
+    for (const ContactPointResult& c : ev.contacts)
+      if (!c.touching) return false;
+    return true;
+  };
+  if (!all_touching(start)) {
+    st.SkipWithError("standing state does not touch the ground with all four points");
+    return;
+  }
+  State2d s = start;
+  for (auto _ : st) {
+    const Joint6 tau = sim::pd_pose_torque(pd, target, s.q, s.qd);
+    if (step(model, &ground, s, tau, cfg, true) != StepStatus::ok) {
+      st.SkipWithError("standing diverged");
+      break;
+    }
+    benchmark::DoNotOptimize(s.q.data());
+    if (s.t_s > kResetAfter_s) {
+      if (!all_touching(s)) {
+        st.SkipWithError("a contact point lifted off while standing");
+        break;
+      }
+      s = start;
+    }
+  }
+  set_step_counters(st);
+}
+BENCHMARK_CAPTURE(BM_StandingStep, semi_implicit_euler, IntegratorMethod::semi_implicit_euler);
+BENCHMARK_CAPTURE(BM_StandingStep, euler, IntegratorMethod::euler);
+BENCHMARK_CAPTURE(BM_StandingStep, rk4, IntegratorMethod::rk4);
+
+// accelerations of the free-flight state by the textbook TMT
+void BM_TextbookTmtEval(benchmark::State& st) {
+  const Model2d model = make_model(Human2dParams{});
+  const State2d s = flying_state();
+  const std::array<PointForce, kNumContactPoints> no_forces{Vec2::Zero(), Vec2::Zero(),
+                                                            Vec2::Zero(), Vec2::Zero()};
+  for (auto _ : st) {
+    const ReferenceTmt r = reference_tmt(model, s.q, s.qd, Joint6::Zero(), no_forces);
+    benchmark::DoNotOptimize(r.qdd.data());
+  }
+  set_step_counters(st);
+}
+BENCHMARK(BM_TextbookTmtEval);
+
+// the same accelerations by the fast formulation
+void BM_FastDynamicsEval(benchmark::State& st) {
+  const Model2d model = make_model(Human2dParams{});
+  State2d s = flying_state();
+  DynamicsOptions opt;
+  opt.joint_limits = false;
+  DynamicsEval ev;
+  for (auto _ : st) {
+    evaluate_dynamics(model, nullptr, s.q, s.qd, Joint6::Zero(), s.contacts, false, opt, ev);
+    benchmark::DoNotOptimize(ev.qdd.data());
+  }
+  set_step_counters(st);
+}
+BENCHMARK(BM_FastDynamicsEval);
+
+// The console table, then the ratio textbook / fast of the two evaluations (medians when
+// --benchmark_repetitions gives them, else the mean of the runs).
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.error_occurred) continue;
+      const std::string& name = r.run_name.function_name;
+      Time* t = name == "BM_TextbookTmtEval" ? &textbook_
+                : name == "BM_FastDynamicsEval" ? &fast_
+                                                : nullptr;
+      if (t == nullptr) continue;
+      const double ns = r.GetAdjustedCPUTime();  // in the run's time unit (ns by default)
+      if (r.run_type == Run::RT_Aggregate) {
+        if (r.aggregate_name == "median") t->median = ns;
+      } else {
+        t->sum += ns;
+        ++t->count;
+      }
+    }
+  }
+  void print_ratio() const {
+    const double tb = textbook_.value(), fa = fast_.value();
+    if (tb > 0.0 && fa > 0.0)
+      std::printf("textbook TMT / fast evaluate_dynamics: %.1f ns / %.1f ns = %.1fx\n", tb, fa,
+                  tb / fa);
+  }
+
+ private:
+  struct Time {
+    double median = 0.0, sum = 0.0;
+    int count = 0;
+    double value() const { return median > 0.0 ? median : count > 0 ? sum / count : 0.0; }
+  };
+  Time textbook_, fast_;
+};
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // the ratio line goes with the console table only; json/csv output stays plain
+  bool console = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--benchmark_format=", 0) == 0 && arg != "--benchmark_format=console")
+      console = false;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (console) {
+    RatioReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    reporter.print_ratio();
+  } else {
+    benchmark::RunSpecifiedBenchmarks();
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,50 @@
+// What the 2D walker publishes to the controller: its 16 sensor channels and 6 networks
+// (Section 2.4), the raw sensor values of a state given the stance/swing roles, and the map from
+// role-ordered network outputs back to the physical joints.
+//
+// Channels in our sign convention (docs/MODEL2D.md): phi_b = torso absolute angle q_torso;
+// phi_t_st = stance thigh angle to gravity = q_torso + q_hip_st (Eq. 1); phi_il = q_hip_sw -
+// q_hip_st = swing thigh minus stance thigh (Eq. 2); phi_k_*, phi_a_* the relative knee and ankle
+// angles; d* their rates; DS the double-stance flag; bias = 1.
+#pragma once
+
+#include <span>
+
+#include "lrwalk/control/layout.hpp"
+#include "lrwalk/control/roles.hpp"
+#include "lrwalk/model2d/dynamics.hpp"
+
+namespace lrwalk::model2d {
+
+/// Input channel indices of the 2D layout.
+enum Input2d : int {
+  kPhiB = 0, kPhiTSt, kPhiIl, kPhiKSt, kPhiKSw, kPhiASt, kPhiASw,
+  kDPhiB, kDPhiTSt, kDPhiIl, kDPhiKSt, kDPhiKSw, kDPhiASt, kDPhiASw,
+  kDoubleStance, kBias, kNumInputs2d
+};
+/// Network indices (Appendix B): 1 upper body, 2 inter-leg, 3/4 stance/swing knee, 5/6
+/// stance/swing ankle.
+enum Network2d : int {
+  kUpperBody = 0, kInterLeg, kStanceKnee, kSwingKnee, kStanceAnkle, kSwingAnkle, kNumNetworks2d
+};
+
+/// The 2D channel layout (names as in the paper's Table 3).
+const control::ChannelLayout& sensor_layout();
+
+/// Foot contact flags (heel or toe touching) and ankle x of each leg, from the contact results.
+struct FootContacts {
+  bool left = false, right = false;
+  double left_ankle_x_m = 0.0, right_ankle_x_m = 0.0;
+};
+FootContacts foot_contacts(const Model2d& model, const Vec9& q,
+                           const std::array<ContactPointResult, kNumContactPoints>& contacts);
+
+/// Raw sensor values (kNumInputs2d, layout order) of state (q, qd) with the given roles.
+void sense(const Vec9& q, const Vec9& qd, const control::Roles& roles, std::span<double> raw);
+
+/// Joint torques (Joint6: hip, knee, ankle left, then right) from role-ordered network outputs:
+/// stance hip = tau_1 (already isolated by Eq. 6), swing hip = tau_2, knees tau_3/tau_4,
+/// ankles tau_5/tau_6.
+Joint6 joint_torques(std::span<const double> network_torque_Nm, const control::Roles& roles);
+
+}  // namespace lrwalk::model2d

@@ -1,0 +1,24 @@
+#include "lrwalk/control/roles.hpp"
+
+namespace lrwalk::control {
+
+Roles assign_roles(bool left_contact, bool right_contact, double left_ankle_x_m,
+                   double right_ankle_x_m, Leg previous_stance) {
+  Roles r;
+  r.stance = previous_stance;
+  if (left_contact && right_contact) {
+    r.double_stance = true;
+    // the trailing leg pushes off: it is the stance leg
+    if (left_ankle_x_m < right_ankle_x_m) r.stance = Leg::left;
+    else if (right_ankle_x_m < left_ankle_x_m) r.stance = Leg::right;
+  } else if (left_contact) {
+    r.stance = Leg::left;
+  } else if (right_contact) {
+    r.stance = Leg::right;
+  } else {
+    r.flight = true;
+  }
+  return r;
+}
+
+}  // namespace lrwalk::control

@@ -1,0 +1,166 @@
+// Genotypes: masks, the gene layout, normalisation invariance, files and their errors.
+#include "lrwalk/control/genotype.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "lrwalk/control/controller.hpp"
+#include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/core/error.hpp"
+#include "lrwalk/core/rng.hpp"
+#include "lrwalk/model2d/sensors.hpp"
+
+namespace lrwalk::control {
+namespace {
+
+const ChannelLayout& L() { return model2d::sensor_layout(); }
+
+Genotype random_genotype(const ConnectionMask& mask, OutputMode out, std::uint64_t seed) {
+  Genotype g = Genotype::zeros(L(), mask, out, true);
+  Rng rng(StreamPurpose::test, {seed});
+  for (const Gene& e : gene_layout(g)) set_gene_value(g, e, rng.uniform(0.1, 2.0));
+  g.apply_mask();
+  return g;
+}
+
+TEST(Mask, LpdHasLocalAngleRateAndBiasOnly) {
+  const auto m = ConnectionMask::lpd(L());
+  EXPECT_EQ(m.count(), 18);  // 6 networks x 3, the paper's 43 = 18 + 18 + 6 + 1 parameters
+  EXPECT_EQ(m.count_nonlocal(L()), 0);
+  EXPECT_TRUE(m(model2d::kUpperBody, model2d::kPhiB));
+  EXPECT_TRUE(m(model2d::kInterLeg, model2d::kDPhiIl));
+  EXPECT_TRUE(m(model2d::kSwingAnkle, model2d::kBias));
+  EXPECT_FALSE(m(model2d::kUpperBody, model2d::kPhiIl));
+}
+
+TEST(Mask, FilHasEverything) {
+  const auto m = ConnectionMask::fil(L());
+  EXPECT_EQ(m.count(), 96);
+  EXPECT_EQ(m.count_nonlocal(L()), 78);  // the paper's 78 non-local connections
+}
+
+TEST(GeneLayout, CountsMatchThePaper) {
+  // Section 2.7.1: 43 parameters for LPD, 199 for FIL
+  EXPECT_EQ(gene_layout(Genotype::zeros(L(), ConnectionMask::lpd(L()), OutputMode::torque, true)).size(),
+            43u);
+  EXPECT_EQ(gene_layout(Genotype::zeros(L(), ConnectionMask::fil(L()), OutputMode::torque, true)).size(),
+            199u);
+  const auto genes = gene_layout(Genotype::zeros(L(), ConnectionMask::lpd(L()), OutputMode::torque, true));
+  EXPECT_EQ(genes.front().name, "walk.upper_body.phi_b");
+  EXPECT_EQ(genes[18].name, "init.upper_body.phi_b");
+  EXPECT_EQ(genes[36].name, "t_init");
+  EXPECT_EQ(genes.back().name, "alpha.swing_ankle");
+}
+
+TEST(Genotype, MaskedWeightsAreZeroAndCheckRefusesOtherwise) {
+  Genotype g = random_genotype(ConnectionMask::lpd(L()), OutputMode::torque, 1);
+  EXPECT_NO_THROW(g.check());
+  for (int n = 0; n < 6; ++n)
+    for (int i = 0; i < 16; ++i)
+      if (!g.mask(n, i)) EXPECT_EQ(g.w_walk(n, i), 0.0);
+  g.w_walk(0, model2d::kPhiIl) = 1e-9;
+  EXPECT_THROW(g.check(), std::invalid_argument);
+}
+
+TEST(Normalisation, RenormalisingWeightsKeepsTheTorques) {
+  Genotype g = random_genotype(ConnectionMask::fil(L()), OutputMode::torque, 2);
+  Normalisation other = g.normalisation;
+  for (std::size_t i = 0; i < other.scale.size(); ++i)
+    if (static_cast<int>(i) != L().bias) {
+      other.scale[i] *= 1.7 + 0.1 * static_cast<double>(i);
+      other.shift[i] += 0.3 - 0.05 * static_cast<double>(i);
+    }
+  Genotype h = g;
+  h.w_walk = renormalise_weights(g.w_walk, L(), g.normalisation, other);
+  h.w_init = renormalise_weights(g.w_init, L(), g.normalisation, other);
+  h.normalisation = other;
+  const LinearReactiveController a(g), b(h);
+  Rng rng(StreamPurpose::test, {3});
+  for (int trial = 0; trial < 50; ++trial) {
+    std::array<double, 16> raw{};
+    for (auto& s : raw) s = rng.uniform(-2, 2);
+    raw[model2d::kBias] = 1.0;
+    std::array<double, 6> ta{}, tb{};
+    const double t = rng.uniform(0, 3);
+    a.compute(t, raw, ta);
+    b.compute(t, raw, tb);
+    for (int n = 0; n < 6; ++n) EXPECT_NEAR(ta[n], tb[n], 1e-9 * (1 + std::abs(ta[n])));
+  }
+}
+
+TEST(GaitInitiation, WeightsBlendLinearlyFromInitToWalk) {
+  Genotype g = random_genotype(ConnectionMask::lpd(L()), OutputMode::torque, 4);
+  g.t_init_s = 1.5;
+  const LinearReactiveController c(g);
+  EXPECT_TRUE(c.weights_at(0.0).isApprox(g.w_init));
+  EXPECT_TRUE(c.weights_at(0.75).isApprox(0.5 * g.w_init + 0.5 * g.w_walk));
+  EXPECT_TRUE(c.weights_at(1.5).isApprox(g.w_walk));
+  EXPECT_TRUE(c.weights_at(9.0).isApprox(g.w_walk));
+}
+
+TEST(GenotypeFile, RoundTripsBitExactly) {
+  for (auto out : {OutputMode::torque, OutputMode::angle}) {
+    Genotype g = random_genotype(ConnectionMask::fil(L()), out, 5);
+    g.t_init_s = 1.0 / 3.0;
+    const Genotype back = parse_genotype(genotype_to_yaml(g), "mem");
+    EXPECT_EQ(genotype_to_yaml(back), genotype_to_yaml(g));
+    EXPECT_EQ(back.w_walk, g.w_walk);
+    EXPECT_EQ(back.w_init, g.w_init);
+    EXPECT_EQ(back.t_init_s, g.t_init_s);
+    EXPECT_EQ(back.mask, g.mask);
+    EXPECT_EQ(back.output, out);
+  }
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_genotype(text, "g.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GenotypeFile, ErrorsNameLineKeyExpectedAndActual) {
+  const Genotype g = random_genotype(ConnectionMask::lpd(L()), OutputMode::torque, 6);
+  const std::string good = genotype_to_yaml(g);
+  ASSERT_EQ(error_of(good), "");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const auto p = s.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    return s.replace(p, from.size(), to);
+  };
+  EXPECT_NE(error_of(replace("t_init: ", "t_init: 3 #")).find("[0, 2]"), std::string::npos);
+  EXPECT_NE(error_of(replace("output: torque", "output: voltage")).find("torque | angle"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace("mask: lpd", "mask: fil")).find("mask"), std::string::npos);
+  EXPECT_NE(error_of(replace("init:\n  upper_body: {phi_b:", "init:\n  upper_body: {phi_il: 1, phi_b:"))
+                .find("not connected"),
+            std::string::npos);
+  // a walk connection the mask name does not have
+  EXPECT_NE(error_of(replace("walk:\n  upper_body: {phi_b:", "walk:\n  upper_body: {phi_il: 1, phi_b:"))
+                .find("those of mask 'lpd'"),
+            std::string::npos);
+  const std::string unknown = error_of("bogus: 1\n" + good);
+  EXPECT_NE(unknown.find("g.yaml:1"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("unknown key 'bogus'"), std::string::npos) << unknown;
+  const std::string nan = error_of(replace("learning_rates: {upper_body: ", "learning_rates: {upper_body: -"));
+  EXPECT_NE(nan.find("learning rate > 0"), std::string::npos) << nan;
+  EXPECT_NE(error_of(replace("model: 2d", "model: 4d")).find("model"), std::string::npos);
+}
+
+TEST(MaskFile, ReadsTable3LayoutAndRoundTrips) {
+  ConnectionMask m = ConnectionMask::lpd(L());
+  m.set(model2d::kStanceAnkle, model2d::kPhiB, true);
+  m.set(model2d::kInterLeg, model2d::kDPhiKSw, true);
+  const auto path = std::filesystem::temp_directory_path() / "lrwalk_mask_test.yaml";
+  std::ofstream(path) << mask_to_yaml(m, L(), "test mask");
+  EXPECT_EQ(load_mask(path.string(), L()), m);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace lrwalk::control
