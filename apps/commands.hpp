@@ -13,10 +13,14 @@ struct Command {
 
 void register_simulate(CLI::App& app, Command& cmd);
 void register_terrain(CLI::App& app, Command& cmd);
+void register_eval(CLI::App& app, Command& cmd);
+void register_evolve(CLI::App& app, Command& cmd);
 
 inline void register_commands(CLI::App& app, Command& cmd) {
   register_simulate(app, cmd);
   register_terrain(app, cmd);
+  register_eval(app, cmd);
+  register_evolve(app, cmd);
 }
 
 }  // namespace lrwalk::app

@@ -37,6 +37,7 @@ void LinearReactiveController::compute(double t_s, std::span<const double> raw,
       const double w = blending ? (1.0 - a) * row.init[k] + a * row.walk[k] : row.walk[k];
       sum += w * x;  // Eq. 5
     }
+    sum *= g_.output_scale;  // N m (torque) or rad (angle) per unit of network output
     if (g_.output == OutputMode::angle) {
       // Figure 3b: the sum is a desired angle; PD on the local angle, reference velocity 0
       const double s = l.drive_sign[n];

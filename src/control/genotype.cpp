@@ -64,6 +64,7 @@ Genotype Genotype::zeros(const ChannelLayout& layout, const ConnectionMask& mask
                 : mask == ConnectionMask::fil(layout) ? "fil"
                                                       : "custom";
   g.output = output;
+  g.output_scale = output == OutputMode::torque ? 100.0 : 1.0;
   g.normalisation = Normalisation::defaults(layout);
   const int n = layout.num_networks(), m = layout.num_inputs();
   g.w_walk = WeightMatrix::Zero(n, m);
@@ -96,6 +97,7 @@ void Genotype::check() const {
   if (output == OutputMode::angle &&
       (static_cast<int>(kp.size()) != n || static_cast<int>(kd.size()) != n))
     fail("angle output needs kp and kd per network");
+  if (!(output_scale > 0.0) || !std::isfinite(output_scale)) fail("output_scale must be > 0");
   if (!mask.has_all_local(layout)) fail("the mask must keep every local angle, rate and bias");
   for (int a = 0; a < n; ++a)
     for (int i = 0; i < m; ++i) {
@@ -110,11 +112,11 @@ void Genotype::check() const {
 
 WeightMatrix pd_equivalent_weights(const ChannelLayout& l, const Normalisation& nz,
                                    const std::vector<double>& kp, const std::vector<double>& kd,
-                                   const std::vector<double>& set_point) {
+                                   const std::vector<double>& set_point, double output_scale) {
   WeightMatrix w = WeightMatrix::Zero(l.num_networks(), l.num_inputs());
   for (int n = 0; n < l.num_networks(); ++n) {
     const int a = l.local_angle[n], r = l.local_rate[n];
-    const double g = -static_cast<double>(l.drive_sign[n]);
+    const double g = -static_cast<double>(l.drive_sign[n]) / output_scale;
     // tau = g (kp phi + kd phi' - kp set) with phi = (x_a - shift_a) / scale_a etc.
     w(n, a) = g * kp[n] / nz.scale[a];
     w(n, r) = g * kd[n] / nz.scale[r];

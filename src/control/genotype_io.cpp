@@ -21,7 +21,7 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 const std::set<std::string> kTopKeys = {"lrwalk_genotype", "model",      "mask",
-                                        "output",          "gait_initiation", "t_init",
+                                        "output",          "gait_initiation", "t_init", "output_scale",
                                         "learning_rates",  "normalisation", "walk",
                                         "init",            "pd_gains",   "comment"};
 
@@ -156,6 +156,12 @@ Genotype parse_genotype(const std::string& text, const std::string& name) {
 
   Genotype g = Genotype::zeros(l, ConnectionMask(l.num_networks(), l.num_inputs(), false), output,
                                gait_initiation);
+  if (root["output_scale"].IsDefined()) {
+    g.output_scale = r.number(root["output_scale"], "output_scale");
+    if (!(g.output_scale > 0.0))
+      r.fail(root["output_scale"], "output_scale", "a scale > 0 (N m or rad per unit output)",
+             root["output_scale"].Scalar());
+  }
   // walking weights define the connections
   read_weights(r, r.map(root, "walk", true), "walk", l, g.w_walk, g.mask, true);
   if (!g.mask.has_all_local(l))
@@ -241,6 +247,8 @@ std::string genotype_to_yaml(const Genotype& g) {
   o << "model: " << l.model << "\n";
   o << "mask: " << g.mask_name << "\n";
   o << "output: " << enum_name(g.output) << "\n";
+  o << "output_scale: " << fmt(g.output_scale) << "   # "
+    << (g.output == OutputMode::torque ? "N m" : "rad") << " per unit of network output\n";
   o << "gait_initiation: " << (g.gait_initiation ? "true" : "false") << "\n";
   if (g.gait_initiation) o << "t_init: " << fmt(g.t_init_s) << "\n";
   o << "learning_rates: {";

@@ -92,20 +92,47 @@ void apply_override(YamlDoc& doc, const std::string& assignment) {
     if (part.empty()) throw InputError("--set", 0, key, "a dotted key like a.b.c", "'" + key + "'");
     parts.push_back(part);
   }
-  // yaml-cpp nodes are handles: assign through a chain of references
-  std::vector<YAML::Node> chain{doc.root};
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node child = chain.back()[parts[i]];
-    if (!child.IsDefined() || child.IsNull() || !child.IsMap()) {
-      if (child.IsDefined() && !child.IsNull() && !child.IsMap())
-        throw InputError("--set", 0, key, "'" + parts[i] + "' to be a map",
-                         detail::node_text(child));
-      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      child = chain.back()[parts[i]];
+  // walk the path; a part may index a list element: stages[0]
+  YAML::Node node = doc.root;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    std::string name = parts[i];
+    int index = -1;
+    if (const auto lb = name.find('['); lb != std::string::npos) {
+      const auto rb = name.find(']', lb);
+      if (rb != name.size() - 1 || rb == lb + 1)
+        throw InputError("--set", 0, key, "a key like list[0].field", "'" + key + "'");
+      try {
+        index = std::stoi(name.substr(lb + 1, rb - lb - 1));
+      } catch (const std::exception&) {
+        throw InputError("--set", 0, key, "an integer index", "'" + name + "'");
+      }
+      name = name.substr(0, lb);
     }
-    chain.push_back(child);
+    const bool last = i + 1 == parts.size();
+    if (index < 0) {
+      if (last) {
+        node[name] = value;
+        break;
+      }
+      YAML::Node child = node[name];
+      if (child.IsDefined() && !child.IsNull() && !child.IsMap())
+        throw InputError("--set", 0, key, "'" + name + "' to be a map", detail::node_text(child));
+      if (!child.IsDefined() || child.IsNull()) node[name] = YAML::Node(YAML::NodeType::Map);
+      node.reset(node[name]);
+    } else {
+      YAML::Node list = node[name];
+      if (!list.IsSequence() || index >= static_cast<int>(list.size()))
+        throw InputError("--set", 0, key, "'" + name + "' to be a list with an element " +
+                         std::to_string(index), detail::node_text(list));
+      if (last) {
+        list[index] = value;
+        break;
+      }
+      YAML::Node element = list[index];
+      if (!element.IsMap()) throw InputError("--set", 0, key, "a map at " + parts[i], detail::node_text(element));
+      node.reset(element);
+    }
   }
-  chain.back()[parts.back()] = value;
   doc.overrides.insert(key);
 }
 

@@ -13,7 +13,8 @@ ContactPointResult contact_force(const ContactParams& par, const terrain::Profil
   r.velocity_mps = vel;
   const terrain::GroundPoint g = ground.at(pos.x());
   // local frame of the ground segment under the point
-  const double inv_len = 1.0 / std::sqrt(1.0 + g.slope * g.slope);
+  // (level ground, the common case, needs no square root: the same 1.0 either way)
+  const double inv_len = g.slope == 0.0 ? 1.0 : 1.0 / std::sqrt(1.0 + g.slope * g.slope);
   r.normal = Vec2(-g.slope, 1.0) * inv_len;
   r.tangent = Vec2(1.0, g.slope) * inv_len;
   // penetration depth perpendicular to the segment

@@ -1,7 +1,8 @@
 #include "lrwalk/model2d/dynamics.hpp"
 
-#include <Eigen/Cholesky>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "lrwalk/model2d/joint_limits.hpp"
 
@@ -13,6 +14,86 @@ using Mat2 = Eigen::Matrix2d;
 using Mat3 = Eigen::Matrix3d;
 using Mat32 = Eigen::Matrix<double, 3, 2>;
 using Vec3 = Eigen::Vector3d;
+
+// sin and cos of one angle in plain IEEE double arithmetic, so that every x86-64 machine gives
+// the same bits (the C library picks FMA or SSE2 code by CPU) and no call is needed. The method
+// and coefficients are those of fdlibm (e_rem_pio2.c, k_sin.c, k_cos.c; Copyright (C) 1993 Sun
+// Microsystems, "Permission to use, copy, modify, and distribute this software is freely granted,
+// provided that this notice is preserved"): Cody-Waite reduction x = n pi/2 + (y0 + y1) with pi/2
+// split into 33-bit pieces, then minimax polynomials on [-pi/4, pi/4]; error below 1 ulp.
+// Beyond |x| = 1.5e6 rad (and for inf and NaN) std::sin and std::cos take over.
+struct SinCos {
+  double sin, cos;
+};
+
+constexpr double kS1 = -1.66666666666666324348e-01, kS2 = 8.33333333332248946124e-03,
+                 kS3 = -1.98412698298579493134e-04, kS4 = 2.75573137070700676789e-06,
+                 kS5 = -2.50507602534068634195e-08, kS6 = 1.58969099521155010221e-10;
+constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.38888888888741095749e-03,
+                 kC3 = 2.48015872894767294178e-05, kC4 = -2.75573143513906633035e-07,
+                 kC5 = 2.08757232129817482790e-09, kC6 = -1.13596475577881948265e-11;
+
+// sin(x + y) for |x + y| <= pi/4, y the tail of x
+inline double sin_kernel(double x, double y) {
+  const double z = x * x, w = z * z;
+  const double r = kS2 + z * (kS3 + z * kS4) + z * w * (kS5 + z * kS6);
+  const double v = z * x;
+  return x - ((z * (0.5 * y - v * r) - y) - v * kS1);
+}
+
+// cos(x + y) for |x + y| <= pi/4, y the tail of x
+inline double cos_kernel(double x, double y) {
+  const double z = x * x, w = z * z;
+  const double r = z * (kC1 + z * (kC2 + z * kC3)) + w * w * (kC4 + z * (kC5 + z * kC6));
+  const double hz = 0.5 * z;
+  const double u = 1.0 - hz;
+  return u + (((1.0 - u) - hz) + (z * r - x * y));
+}
+
+inline int biased_exponent(double x) {
+  return static_cast<int>((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff);
+}
+
+SinCos sin_cos(double x) {
+  constexpr double kPio4 = 7.85398163397448278999e-01;
+  constexpr double kMaxReduced = 1.5e6;  // n pi/2 stays exact in the 33-bit pieces up to 2^20
+  if (std::abs(x) <= kPio4) return {sin_kernel(x, 0.0), cos_kernel(x, 0.0)};
+  if (!(std::abs(x) < kMaxReduced)) return {std::sin(x), std::cos(x)};
+  constexpr double kToInt = 0x1.8p52;  // adding and subtracting it rounds to an integer
+  constexpr double kInvPio2 = 6.36619772367581382433e-01;
+  constexpr double kPio2_1 = 1.57079632673412561417e+00, kPio2_1t = 6.07710050650619224932e-11;
+  constexpr double kPio2_2 = 6.07710050630396597660e-11, kPio2_2t = 2.02226624879595063154e-21;
+  constexpr double kPio2_3 = 2.02226624871116645580e-21, kPio2_3t = 8.47842766036889956997e-32;
+  // n = nearest integer to x / (pi/2); r - w = x - n pi/2 to 85 bits
+  const double fn = (x * kInvPio2 + kToInt) - kToInt;
+  double r = x - fn * kPio2_1;
+  double w = fn * kPio2_1t;
+  double y0 = r - w;
+  // where the subtraction cancelled many bits, take off further pieces of pi/2
+  const int ex = biased_exponent(x);
+  if (ex - biased_exponent(y0) > 16) {
+    double t = r;
+    w = fn * kPio2_2;
+    r = t - w;
+    w = fn * kPio2_2t - ((t - r) - w);
+    y0 = r - w;
+    if (ex - biased_exponent(y0) > 49) {
+      t = r;
+      w = fn * kPio2_3;
+      r = t - w;
+      w = fn * kPio2_3t - ((t - r) - w);
+      y0 = r - w;
+    }
+  }
+  const double y1 = (r - y0) - w;
+  const double s = sin_kernel(y0, y1), c = cos_kernel(y0, y1);
+  switch (static_cast<int>(fn) & 3) {
+    case 0: return {s, c};
+    case 1: return {c, -s};
+    case 2: return {-s, -c};
+    default: return {-c, s};
+  }
+}
 
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 // perpendicular (a rotated +90 deg): d/dtheta of a vector fixed in a link turning at theta
@@ -33,11 +114,10 @@ struct LegGeometry {
 
 LegGeometry leg_geometry(const Model2d& m, double a_thigh, double a_shank, double a_foot) {
   LegGeometry g;
-  const double st = std::sin(a_thigh), ct = std::cos(a_thigh);
-  const double ss = std::sin(a_shank), cs = std::cos(a_shank);
-  g.foot_sin = std::sin(a_foot);
-  g.foot_cos = std::cos(a_foot);
-  const Vec2 ut(st, -ct), us(ss, -cs);
+  const SinCos thigh = sin_cos(a_thigh), shank = sin_cos(a_shank), foot = sin_cos(a_foot);
+  g.foot_sin = foot.sin;
+  g.foot_cos = foot.cos;
+  const Vec2 ut(thigh.sin, -thigh.cos), us(shank.sin, -shank.cos);
   g.thigh_axis = m.params.thigh.length_m * ut;
   g.shank_axis = m.params.shank.length_m * us;
   g.lever_thigh = m.thigh_lever_kgm * ut;
@@ -61,6 +141,82 @@ void leg_mass_blocks(const Model2d& m, const LegGeometry& g, Mat3& D, Mat32& C) 
   C.row(2) << -g.lever_foot.y(), g.lever_foot.x();
 }
 
+// The blocks of one leg in M p'' = Q: the symmetric 3x3 block D (rows and columns thigh, shank,
+// foot; lower triangle), its 3x2 coupling C with the hip (x, y) (columns cx, cy) and the leg's
+// right-hand side Q.
+struct LegBlocks {
+  double d00, d10, d11, d20, d21, d22;
+  Vec3 cx, cy;
+  Vec3 Q;
+};
+
+// The hip (x, y) block A (symmetric, lower triangle) and its right-hand side.
+struct HipBlock {
+  double a00, a10, a11;
+  Vec2 Q;
+};
+
+// The contact points of one foot, gathered at the foot. A point force F at r from the ankle has
+// the generalised force J^T F with J = [I, perp(s_t), perp(s_s), perp(r)] (2x5 over hip x, y and
+// the thigh, shank, foot angles; perp(a) . F = a x F); an implicit damper of direction d adds
+// dt c J^T d d^T J to M (docs/MODEL2D.md, "Integrators"). Gathered over the points k:
+//   F = sum F_k, tau = sum r_k x F_k, W = sum W_k with W_k = sum_dampers dt c d d^T (2x2),
+//   Wr = sum W_k perp(r_k), rWr = sum perp(r_k)^T W_k perp(r_k),
+// so that the thigh and shank rows take the foot's totals once.
+struct FootLoad {
+  bool touching = false;
+  Vec2 F = Vec2::Zero();
+  double tau = 0.0;
+  double W00 = 0.0, W10 = 0.0, W11 = 0.0;  // lower triangle of the symmetric W
+  Vec2 Wr = Vec2::Zero();
+  double rWr = 0.0;
+
+  // one touching point at r from the ankle; damping = (dt c, dt ct), zero when explicit
+  void add(const Vec2& r, const ContactPointResult& c, const Vec2& damping) {
+    touching = true;
+    F += c.force_N;
+    tau += cross(r, c.force_N);
+    double w00 = 0.0, w10 = 0.0, w11 = 0.0;
+    const auto add_damper = [&](const Vec2& d, double wgt) {
+      const double wx = wgt * d.x();
+      w00 += wx * d.x();
+      w10 += wx * d.y();
+      w11 += wgt * d.y() * d.y();
+    };
+    if (c.normal_damping && damping.x() > 0.0) add_damper(c.normal, damping.x());
+    if (c.tangential_damping && damping.y() > 0.0) add_damper(c.tangent, damping.y());
+    const Vec2 pr = perp(r);
+    const Vec2 Wpr(w00 * pr.x() + w10 * pr.y(), w10 * pr.x() + w11 * pr.y());
+    W00 += w00;
+    W10 += w10;
+    W11 += w11;
+    Wr += Wpr;
+    rWr += pr.dot(Wpr);
+  }
+
+  // adds the foot's forces to Q and its dampers to M
+  void apply(const LegGeometry& lg, HipBlock& hip, LegBlocks& leg) const {
+    hip.Q += F;
+    leg.Q[0] += cross(lg.thigh_axis, F);
+    leg.Q[1] += cross(lg.shank_axis, F);
+    leg.Q[2] += tau;
+    const Vec2 pt = perp(lg.thigh_axis), ps = perp(lg.shank_axis);
+    const Vec2 Wpt(W00 * pt.x() + W10 * pt.y(), W10 * pt.x() + W11 * pt.y());
+    const Vec2 Wps(W00 * ps.x() + W10 * ps.y(), W10 * ps.x() + W11 * ps.y());
+    hip.a00 += W00;
+    hip.a10 += W10;
+    hip.a11 += W11;
+    leg.cx += Vec3(Wpt.x(), Wps.x(), Wr.x());
+    leg.cy += Vec3(Wpt.y(), Wps.y(), Wr.y());
+    leg.d00 += pt.dot(Wpt);
+    leg.d10 += ps.dot(Wpt);
+    leg.d11 += ps.dot(Wps);
+    leg.d20 += pt.dot(Wr);
+    leg.d21 += ps.dot(Wr);
+    leg.d22 += rWr;
+  }
+};
+
 // Absolute link angles (or rates) p = B q, the map of absolute_from_relative() written out here
 // so that the hot path needs no call.
 inline Vec9 absolute(const Vec9& q) {
@@ -77,23 +233,22 @@ inline Vec9 absolute(const Vec9& q) {
   return p;
 }
 
-// LDL^T factor of a symmetric positive definite 3x3 block, D = L diag(d) L^T with L unit lower
-// triangular; 1/d is kept so that the solves multiply.
+// LDL^T factor of a leg block, D = L diag(d) L^T with L unit lower triangular (D is symmetric
+// positive definite); 1/d is kept so that the solves multiply.
 struct Ldlt3 {
   double l10, l20, l21;
   double inv_d0, inv_d1, inv_d2;
 };
 
-inline Ldlt3 ldlt3(const Mat3& D) {
+inline Ldlt3 ldlt3(const LegBlocks& b) {
   Ldlt3 f;
-  const double d0 = D(0, 0);
-  f.inv_d0 = 1.0 / d0;
-  f.l10 = D(1, 0) * f.inv_d0;
-  f.l20 = D(2, 0) * f.inv_d0;
-  const double d1 = D(1, 1) - f.l10 * D(1, 0);
+  f.inv_d0 = 1.0 / b.d00;
+  f.l10 = b.d10 * f.inv_d0;
+  f.l20 = b.d20 * f.inv_d0;
+  const double d1 = b.d11 - f.l10 * b.d10;
   f.inv_d1 = 1.0 / d1;
-  f.l21 = (D(2, 1) - f.l20 * D(1, 0)) * f.inv_d1;
-  const double d2 = D(2, 2) - f.l20 * D(2, 0) - f.l21 * f.l21 * d1;
+  f.l21 = (b.d21 - f.l20 * b.d10) * f.inv_d1;
+  const double d2 = b.d22 - f.l20 * b.d20 - f.l21 * f.l21 * d1;
   f.inv_d2 = 1.0 / d2;
   return f;
 }
@@ -111,6 +266,13 @@ inline Vec3 back_substitute(const Ldlt3& f, const Vec3& z) {
   const double x1 = z[1] - f.l21 * x2;
   return {z[0] - f.l10 * x1 - f.l20 * x2, x1, x2};
 }
+
+// What the elimination of one leg keeps for its back substitution: the factor of D and
+// Y = L^-1 [C | Q].
+struct LegElimination {
+  Ldlt3 f;
+  Vec3 Yx, Yy, YQ;
+};
 
 }  // namespace
 
@@ -132,113 +294,120 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
   }
 
   // hip (x, y) block and its right-hand side: gravity and the convective sum_j S_j w_j^2
-  Mat2 A = Mat2::Identity() * m.total_mass_kg;
-  Vec2 Qa(0.0, -m.total_mass_kg * g);
+  HipBlock hip{m.total_mass_kg, 0.0, m.total_mass_kg, Vec2(0.0, -m.total_mass_kg * g)};
 
   // torso block (1x1): lever S_b = -m_b c_b u_b points up the torso
-  const Vec2 lever_torso = -m.torso_lever_kgm * Vec2(std::sin(p[2]), -std::cos(p[2]));
+  const SinCos torso = sin_cos(p[2]);
+  const Vec2 lever_torso = -m.torso_lever_kgm * Vec2(torso.sin, -torso.cos);
   const double Db = m.torso_inertia_hip_kgm2;
   const Vec2 Cb(-lever_torso.y(), lever_torso.x());
   // the hips' reaction torques act on the torso
   const double Qb = -g * lever_torso.x() - tau[0] - tau[3];
-  Qa += lever_torso * (w[2] * w[2]);
+  hip.Q += lever_torso * (w[2] * w[2]);
 
-  Mat3 D[2];
-  Mat32 C[2];
-  Vec3 Ql[2];
-  for (int side = 0; side < 2; ++side) {
-    const int j = 3 + 3 * side;  // thigh index in p; hip joint index in q
-    const LegGeometry lg = leg_geometry(m, p[j], p[j + 1], p[j + 2]);
-    leg_mass_blocks(m, lg, D[side], C[side]);
-    const double wt2 = w[j] * w[j], ws2 = w[j + 1] * w[j + 1], wf2 = w[j + 2] * w[j + 2];
-    // gravity -g S_x, convective terms (docs/MODEL2D.md) and joint torques
-    const double th = tau[3 * side], tk = tau[3 * side + 1], ta = tau[3 * side + 2];
-    Vec3& Q = Ql[side];
-    Q[0] = -g * lg.lever_thigh.x() + ws2 * cross(lg.thigh_axis, lg.lever_shank) +
-           wf2 * cross(lg.thigh_axis, lg.lever_foot) + th - tk;
-    Q[1] = -g * lg.lever_shank.x() + wt2 * cross(lg.lever_shank, lg.thigh_axis) +
-           wf2 * cross(lg.shank_axis, lg.lever_foot) + tk - ta;
-    Q[2] = -g * lg.lever_foot.x() + wt2 * cross(lg.lever_foot, lg.thigh_axis) +
-           ws2 * cross(lg.lever_foot, lg.shank_axis) + ta;
-    Qa += lg.lever_thigh * wt2 + lg.lever_shank * ws2 + lg.lever_foot * wf2;
-
-    if (ground == nullptr) {
-      out.contacts[2 * side] = ContactPointResult{};
-      out.contacts[2 * side + 1] = ContactPointResult{};
-      continue;
-    }
-    // contact points heel and toe of this foot
-    const Vec2 hip(p[0], p[1]), hip_v(w[0], w[1]);
-    const Vec2 ankle = hip + lg.thigh_axis + lg.shank_axis;
-    const Vec2 ankle_v = hip_v + perp(lg.thigh_axis) * w[j] + perp(lg.shank_axis) * w[j + 1];
-    for (int k = 0; k < 2; ++k) {
-      const int cp = 2 * side + k;
-      const Vec2 r = lg.to_point(k == 0 ? m.heel_local_m : m.toe_local_m);
-      ContactPointResult& c = out.contacts[cp];
-      c = contact_force(m.params.contact, *ground, ankle + r, ankle_v + perp(r) * w[j + 2],
-                        contact_state[cp], commit);
-      if (!c.touching) continue;
-      // generalised force of the point force F: (F_x, F_y) on the hip, s x F on each leg link
-      Qa += c.force_N;
-      Q[0] += cross(lg.thigh_axis, c.force_N);
-      Q[1] += cross(lg.shank_axis, c.force_N);
-      Q[2] += cross(r, c.force_N);
-      // implicit dampers: M += dt c J_d^T J_d with J_d = [d_x, d_y, s_t x d, s_s x d, r x d]
-      if (opt.implicit_damping_dt_s > 0.0) {
-        auto add_damper = [&](const Vec2& d, double coeff) {
-          const double wgt = opt.implicit_damping_dt_s * coeff;
-          const Vec3 jl(cross(lg.thigh_axis, d), cross(lg.shank_axis, d), cross(r, d));
-          A.noalias() += wgt * d * d.transpose();
-          C[side].noalias() += wgt * jl * d.transpose();
-          D[side].noalias() += wgt * jl * jl.transpose();
-        };
-        if (c.normal_damping) add_damper(c.normal, m.params.contact.c_Ns_per_m);
-        if (c.tangential_damping) add_damper(c.tangent, m.params.contact.ct_Ns_per_m);
-      }
-    }
-  }
+  // implicit dampers: dt c of the normal and of the tangential damper (zero: explicit)
+  const Vec2 damping_Ns_per_m =
+      opt.implicit_damping_dt_s > 0.0
+          ? Vec2(opt.implicit_damping_dt_s * m.params.contact.c_Ns_per_m,
+                 opt.implicit_damping_dt_s * m.params.contact.ct_Ns_per_m)
+          : Vec2::Zero();
 
   // Solve M p'' = Q by eliminating the torso and leg blocks around the hip block a = (x'', y''):
   //   (A - Cb Cb^T / Db - sum_k C_k^T D_k^-1 C_k) a = Q_a - Cb Qb / Db - sum_k C_k^T D_k^-1 Q_k,
   //   b_k = D_k^-1 (Q_k - C_k a),  torso'' = (Qb - Cb . a) / Db.
-  // With D_k = L diag(d) L^T, Y = L^-1 C_k and y = L^-1 Q_k: C_k^T D_k^-1 C_k = Y^T diag(1/d) Y,
-  // C_k^T D_k^-1 Q_k = Y^T diag(1/d) y and b_k = L^-T diag(1/d) (y - Y a).
+  // With D_k = L diag(d) L^T and Y = L^-1 [C_k | Q_k]: C_k^T D_k^-1 [C_k | Q_k] = Y_C^T diag(1/d) Y
+  // and b_k = L^-T diag(1/d) (Y_Q - Y_C a). S and rhs gather the sums; each leg is eliminated as
+  // soon as its blocks are complete.
   const double inv_Db = 1.0 / Db;
-  double s00 = A(0, 0) - Cb.x() * Cb.x() * inv_Db;
-  double s01 = A(0, 1) - Cb.x() * Cb.y() * inv_Db;
-  double s11 = A(1, 1) - Cb.y() * Cb.y() * inv_Db;
-  double r0 = Qa.x() - Cb.x() * (Qb * inv_Db);
-  double r1 = Qa.y() - Cb.y() * (Qb * inv_Db);
-  Ldlt3 f[2];
-  Vec3 Y0[2], Y1[2], y[2];  // L^-1 times the columns of C and Q
+  double s00 = -Cb.x() * Cb.x() * inv_Db, s10 = -Cb.x() * Cb.y() * inv_Db,
+         s11 = -Cb.y() * Cb.y() * inv_Db;
+  Vec2 rhs = -Cb * (Qb * inv_Db);
+  LegElimination elim[2];
   for (int side = 0; side < 2; ++side) {
-    f[side] = ldlt3(D[side]);
-    Y0[side] = forward_substitute(f[side], C[side].col(0));
-    Y1[side] = forward_substitute(f[side], C[side].col(1));
-    y[side] = forward_substitute(f[side], Ql[side]);
-    const double inv_d[3] = {f[side].inv_d0, f[side].inv_d1, f[side].inv_d2};
-    for (int i = 0; i < 3; ++i) {
-      const double u0 = Y0[side][i] * inv_d[i], u1 = Y1[side][i] * inv_d[i];
-      s00 -= u0 * Y0[side][i];
-      s01 -= u0 * Y1[side][i];
-      s11 -= u1 * Y1[side][i];
-      r0 -= u0 * y[side][i];
-      r1 -= u1 * y[side][i];
+    const int j = 3 + 3 * side;  // thigh index in p; hip joint index in q
+    const LegGeometry lg = leg_geometry(m, p[j], p[j + 1], p[j + 2]);
+    // the leg's blocks of M: M(j, k) = (l_j u_j) . S_k for j above k, M(j, j) = inertia about
+    // the proximal joint, M(j, x) = -S_j,y, M(j, y) = S_j,x
+    LegBlocks leg;
+    leg.d00 = m.thigh_inertia_hip_kgm2;
+    leg.d11 = m.shank_inertia_knee_kgm2;
+    leg.d22 = m.foot_inertia_ankle_kgm2;
+    leg.d10 = lg.thigh_axis.dot(lg.lever_shank);
+    leg.d20 = lg.thigh_axis.dot(lg.lever_foot);
+    leg.d21 = lg.shank_axis.dot(lg.lever_foot);
+    leg.cx = Vec3(-lg.lever_thigh.y(), -lg.lever_shank.y(), -lg.lever_foot.y());
+    leg.cy = Vec3(lg.lever_thigh.x(), lg.lever_shank.x(), lg.lever_foot.x());
+    // gravity -g S_x, convective terms (docs/MODEL2D.md) and joint torques
+    const double wt2 = w[j] * w[j], ws2 = w[j + 1] * w[j + 1], wf2 = w[j + 2] * w[j + 2];
+    const double th = tau[3 * side], tk = tau[3 * side + 1], ta = tau[3 * side + 2];
+    leg.Q[0] = -g * lg.lever_thigh.x() + ws2 * cross(lg.thigh_axis, lg.lever_shank) +
+               wf2 * cross(lg.thigh_axis, lg.lever_foot) + th - tk;
+    leg.Q[1] = -g * lg.lever_shank.x() + wt2 * cross(lg.lever_shank, lg.thigh_axis) +
+               wf2 * cross(lg.shank_axis, lg.lever_foot) + tk - ta;
+    leg.Q[2] = -g * lg.lever_foot.x() + wt2 * cross(lg.lever_foot, lg.thigh_axis) +
+               ws2 * cross(lg.lever_foot, lg.shank_axis) + ta;
+    hip.Q += lg.lever_thigh * wt2 + lg.lever_shank * ws2 + lg.lever_foot * wf2;
+
+    if (ground == nullptr) {
+      out.contacts[2 * side] = ContactPointResult{};
+      out.contacts[2 * side + 1] = ContactPointResult{};
+    } else {
+      // contact points heel and toe of this foot
+      const Vec2 hip_pos(p[0], p[1]), hip_vel(w[0], w[1]);
+      const Vec2 ankle = hip_pos + lg.thigh_axis + lg.shank_axis;
+      const Vec2 ankle_v = hip_vel + perp(lg.thigh_axis) * w[j] + perp(lg.shank_axis) * w[j + 1];
+      FootLoad load;
+      for (int k = 0; k < 2; ++k) {
+        const int cp = 2 * side + k;
+        const Vec2 r = lg.to_point(k == 0 ? m.heel_local_m : m.toe_local_m);
+        const Vec2 pos = ankle + r, vel = ankle_v + perp(r) * w[j + 2];
+        ContactPointResult& c = out.contacts[cp];
+        if (pos.y() >= ground->max_height_m()) {
+          // above the highest ground: cannot touch (the terrain frame is not looked up)
+          c = ContactPointResult{};
+          c.position_m = pos;
+          c.velocity_mps = vel;
+          if (commit) contact_state[cp].in_contact = false;
+          continue;
+        }
+        c = contact_force(m.params.contact, *ground, pos, vel, contact_state[cp], commit);
+        if (c.touching) load.add(r, c, damping_Ns_per_m);
+      }
+      if (load.touching) load.apply(lg, hip, leg);
     }
+
+    // eliminate the leg
+    LegElimination& e = elim[side];
+    e.f = ldlt3(leg);
+    e.Yx = forward_substitute(e.f, leg.cx);
+    e.Yy = forward_substitute(e.f, leg.cy);
+    e.YQ = forward_substitute(e.f, leg.Q);
+    const Vec3 inv_d(e.f.inv_d0, e.f.inv_d1, e.f.inv_d2);
+    const Vec3 Ux = e.Yx.cwiseProduct(inv_d), Uy = e.Yy.cwiseProduct(inv_d);
+    s00 -= Ux.dot(e.Yx);
+    s10 -= Ux.dot(e.Yy);
+    s11 -= Uy.dot(e.Yy);
+    rhs.x() -= Ux.dot(e.YQ);
+    rhs.y() -= Uy.dot(e.YQ);
   }
+  s00 += hip.a00;
+  s10 += hip.a10;
+  s11 += hip.a11;
+  rhs += hip.Q;
+
   // the 2x2 Schur complement is symmetric positive definite: LDL^T by hand
-  const double l = s01 / s00;
-  const double a1 = (r1 - l * r0) / (s11 - l * s01);
-  const double a0 = (r0 - s01 * a1) / s00;
+  const double l = s10 / s00;
+  const double a1 = (rhs.y() - l * rhs.x()) / (s11 - l * s10);
+  const double a0 = (rhs.x() - s10 * a1) / s00;
   Vec9 pdd;
   pdd[0] = a0;
   pdd[1] = a1;
   pdd[2] = (Qb - Cb.x() * a0 - Cb.y() * a1) * inv_Db;
   for (int side = 0; side < 2; ++side) {
-    const Vec3 z((y[side][0] - Y0[side][0] * a0 - Y1[side][0] * a1) * f[side].inv_d0,
-                 (y[side][1] - Y0[side][1] * a0 - Y1[side][1] * a1) * f[side].inv_d1,
-                 (y[side][2] - Y0[side][2] * a0 - Y1[side][2] * a1) * f[side].inv_d2);
-    pdd.segment<3>(3 + 3 * side) = back_substitute(f[side], z);
+    const LegElimination& e = elim[side];
+    const Vec3 z = (e.YQ - e.Yx * a0 - e.Yy * a1)
+                       .cwiseProduct(Vec3(e.f.inv_d0, e.f.inv_d1, e.f.inv_d2));
+    pdd.segment<3>(3 + 3 * side) = back_substitute(e.f, z);
   }
   // back to the relative coordinates: q'' = B^-1 p''
   out.qdd[kX] = pdd[0];
@@ -255,7 +424,8 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
 Mat9 mass_matrix_absolute(const Model2d& m, const Vec9& p) {
   Mat9 M = Mat9::Zero();
   M(0, 0) = M(1, 1) = m.total_mass_kg;
-  const Vec2 lever_torso = -m.torso_lever_kgm * Vec2(std::sin(p[2]), -std::cos(p[2]));
+  const SinCos torso = sin_cos(p[2]);
+  const Vec2 lever_torso = -m.torso_lever_kgm * Vec2(torso.sin, -torso.cos);
   M(2, 2) = m.torso_inertia_hip_kgm2;
   M(2, 0) = M(0, 2) = -lever_torso.y();
   M(2, 1) = M(1, 2) = lever_torso.x();

@@ -58,9 +58,9 @@ void BM_FreeFlightStep(benchmark::State& st, IntegratorMethod method) {
   }
   set_step_counters(st);
 }
-BENCHMARK_CAPTURE(BM_FreeFlightStep, semi_implicit_euler, IntegratorMethod::semi_implicit_euler);
-BENCHMARK_CAPTURE(BM_FreeFlightStep, euler, IntegratorMethod::euler);
-BENCHMARK_CAPTURE(BM_FreeFlightStep, rk4, IntegratorMethod::rk4);
+BENCHMARK_CAPTURE(BM_FreeFlightStep, semi_implicit_euler, IntegratorMethod::semi_implicit_euler)->MinWarmUpTime(0.1);
+BENCHMARK_CAPTURE(BM_FreeFlightStep, euler, IntegratorMethod::euler)->MinWarmUpTime(0.1);
+BENCHMARK_CAPTURE(BM_FreeFlightStep, rk4, IntegratorMethod::rk4)->MinWarmUpTime(0.1);
 
 void BM_StandingStep(benchmark::State& st, IntegratorMethod method) {
   const Model2d model = make_model(Human2dParams{});
@@ -102,9 +102,9 @@ void BM_StandingStep(benchmark::State& st, IntegratorMethod method) {
   }
   set_step_counters(st);
 }
-BENCHMARK_CAPTURE(BM_StandingStep, semi_implicit_euler, IntegratorMethod::semi_implicit_euler);
-BENCHMARK_CAPTURE(BM_StandingStep, euler, IntegratorMethod::euler);
-BENCHMARK_CAPTURE(BM_StandingStep, rk4, IntegratorMethod::rk4);
+BENCHMARK_CAPTURE(BM_StandingStep, semi_implicit_euler, IntegratorMethod::semi_implicit_euler)->MinWarmUpTime(0.1);
+BENCHMARK_CAPTURE(BM_StandingStep, euler, IntegratorMethod::euler)->MinWarmUpTime(0.1);
+BENCHMARK_CAPTURE(BM_StandingStep, rk4, IntegratorMethod::rk4)->MinWarmUpTime(0.1);
 
 // accelerations of the free-flight state by the textbook TMT
 void BM_TextbookTmtEval(benchmark::State& st) {
@@ -118,7 +118,7 @@ void BM_TextbookTmtEval(benchmark::State& st) {
   }
   set_step_counters(st);
 }
-BENCHMARK(BM_TextbookTmtEval);
+BENCHMARK(BM_TextbookTmtEval)->MinWarmUpTime(0.1);
 
 // the same accelerations by the fast formulation
 void BM_FastDynamicsEval(benchmark::State& st) {
@@ -133,7 +133,7 @@ void BM_FastDynamicsEval(benchmark::State& st) {
   }
   set_step_counters(st);
 }
-BENCHMARK(BM_FastDynamicsEval);
+BENCHMARK(BM_FastDynamicsEval)->MinWarmUpTime(0.1);
 
 // The console table, then the ratio textbook / fast of the two evaluations (medians when
 // --benchmark_repetitions gives them, else the mean of the runs).

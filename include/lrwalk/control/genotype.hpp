@@ -40,6 +40,12 @@ struct Genotype {
   std::string mask_name = "fil";  ///< lpd | fil | a mask file name | custom
   ConnectionMask mask;
   OutputMode output = OutputMode::torque;
+  /// Units of one network output: N m (torque output) or rad (angle output). The paper's
+  /// mutation sizes (sigma 0.05 LPD, 0.005 FIL) and its learning rates "biased around unity"
+  /// presuppose weights of order one; with outputs in units of 100 N m the PD-equivalent
+  /// weights of its initial population are O(1) and initiation weights drawn from [-1, 1] give
+  /// real initiation torques (docs/CONTROL.md, "Output scale").
+  double output_scale = 100.0;
   Normalisation normalisation;
   WeightMatrix w_walk;            ///< walking weights W_walk
   bool gait_initiation = true;    ///< 2D: blend from W_init over t_init (Eq. 3); 3D: off
@@ -50,6 +56,7 @@ struct Genotype {
   std::vector<double> kd;         ///< angle output: PD gain per network (N m s/rad)
 
   /// A zero genotype for a layout with a mask (weights zero, alpha 1, default normalisation).
+  /// output_scale defaults to 100 N m (torque) or 1 rad (angle).
   static Genotype zeros(const ChannelLayout& layout, const ConnectionMask& mask,
                         OutputMode output, bool gait_initiation);
   /// Sets every masked weight to exactly zero.
@@ -61,10 +68,11 @@ struct Genotype {
 
 /// Walking weights equivalent to PD controllers on each network's local angle (Section 2.7.3):
 /// tau_n = -drive_sign_n (kp_n (phi_n - set_n) + kd_n phi'_n), written in normalised inputs
-/// (local angle, local rate and bias weights; every other weight zero).
+/// (local angle, local rate and bias weights; every other weight zero), for network outputs in
+/// units of output_scale N m.
 WeightMatrix pd_equivalent_weights(const ChannelLayout& layout, const Normalisation& norm,
                                    const std::vector<double>& kp, const std::vector<double>& kd,
-                                   const std::vector<double>& set_point);
+                                   const std::vector<double>& set_point, double output_scale);
 
 /// Re-expresses weights for a new normalisation so the controller computes the same torques:
 /// W' x' = W x for every raw s (scale ratio on each weight, shift moved into the bias).

@@ -33,6 +33,8 @@ class Profile {
     return {heights_[i] + f * (heights_[i + 1] - heights_[i]), slope};
   }
   double height(double x_m) const { return at(x_m).height_m; }
+  /// The highest ground anywhere (m): a point above it cannot touch the ground.
+  double max_height_m() const { return max_height_; }
 
   double x0_m() const { return x0_; }
   double dx_m() const { return dx_; }
@@ -43,6 +45,7 @@ class Profile {
   double x0_ = 0.0;
   double dx_ = 0.1;
   double inv_dx_ = 10.0;
+  double max_height_ = 0.0;
   std::vector<double> heights_;
 };
 

@@ -1,0 +1,197 @@
+// lrwalk eval GENOTYPE --terrains N --seed S [--config C] [--threads T] [--set KEY=VALUE ...]
+//             [--out trials.csv] [--kinematics K.csv] [--kinematics-trial I]
+//             [--kinematics-every E]
+// Evaluates a genotype on N random terrains (Section 3.3), prints the fall percentage and the
+// paper's metrics, writes one CSV row per trial (and the resolved trial config beside it) and,
+// on request, the kinematics of one trial with the terrain it walked on.
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/core/config.hpp"
+#include "lrwalk/core/error.hpp"
+#include "lrwalk/core/io.hpp"
+#include "lrwalk/terrain/generate2d.hpp"
+#include "lrwalk/trial/evaluate.hpp"
+
+namespace lrwalk::app {
+
+namespace {
+
+struct EvalArgs {
+  std::string genotype;
+  std::string config;  // empty: built-in defaults
+  int terrains = 0;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  std::vector<std::string> overrides;
+  std::string out = "trials.csv";
+  std::string kinematics;
+  int kinematics_trial = 0;
+  int kinematics_every = 10;
+};
+
+// the directory of an output file must exist (checked before anything runs or is written)
+void check_output_dir(const std::string& path, const char* flag) {
+  const auto dir = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+    throw InputError(flag, 0, "", "a file in an existing directory", "'" + path + "'");
+}
+
+// K.csv -> K.terrain.csv (K -> K.terrain.csv without the extension)
+std::string terrain_path_beside(const std::string& kinematics) {
+  std::filesystem::path p(kinematics);
+  if (p.extension() == ".csv") p.replace_extension();
+  return p.string() + ".terrain.csv";
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_outcome(const trial::TrialOutcome& a, const trial::TrialOutcome& b) {
+  return a.reason == b.reason && a.heel_strikes == b.heel_strikes &&
+         same_bits(a.fitness_m, b.fitness_m) && same_bits(a.torque_cost_Nms, b.torque_cost_Nms) &&
+         same_bits(a.sim_time_s, b.sim_time_s) && same_bits(a.positive_work_J, b.positive_work_J);
+}
+
+void print_row(const char* name, const trial::MetricStats& m, const char* fmt_mean) {
+  if (m.n == 0) {
+    std::printf("  %-24s %12s %12s %6d\n", name, "-", "-", 0);
+    return;
+  }
+  char mean[32], sd[32];
+  std::snprintf(mean, sizeof mean, fmt_mean, m.mean);
+  std::snprintf(sd, sizeof sd, fmt_mean, m.sd);
+  std::printf("  %-24s %12s %12s %6d\n", name, mean, sd, m.n);
+}
+
+int run_eval(const EvalArgs& a) {
+  // load and validate everything before running or writing anything
+  const trial::TrialConfig cfg = trial::load_trial_config(a.config, a.overrides);
+  const control::Genotype genotype = control::load_genotype(a.genotype);
+  if (genotype.layout.model != "2d")
+    throw InputError(a.genotype, 0, "model", "a 2D genotype (model: 2d)",
+                     "'" + genotype.layout.model + "'");
+  const bool want_kinematics = !a.kinematics.empty();
+  if (want_kinematics && (a.kinematics_trial < 0 || a.kinematics_trial >= a.terrains))
+    throw InputError("--kinematics-trial", 0, "",
+                     "a trial index in [0, " + std::to_string(a.terrains - 1) + "]",
+                     std::to_string(a.kinematics_trial));
+  check_output_dir(a.out, "--out");
+  if (want_kinematics) check_output_dir(a.kinematics, "--kinematics");
+
+  // the trials
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<trial::TrialOutcome> outcomes =
+      trial::evaluate_on_terrains(genotype, cfg, a.seed, a.terrains, a.threads);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // outputs: every file is complete before it is renamed into place
+  AtomicFile trials(a.out);
+  trials.stream() << trial::trials_csv_header();
+  for (int i = 0; i < a.terrains; ++i)
+    trials.stream() << trial::trials_csv_row(i, a.seed, outcomes[static_cast<std::size_t>(i)]);
+  std::unique_ptr<AtomicFile> kin;
+  terrain::Profile ground;
+  if (want_kinematics) {
+    // the same trial again, alone, with a sink: the outcome must be the same bits
+    kin = std::make_unique<AtomicFile>(a.kinematics);
+    trial::KinematicsCsvWriter writer(kin->stream(), a.kinematics_every);
+    const trial::TrialOutcome again =
+        trial::run_trial_on_terrain(genotype, cfg, a.seed, a.kinematics_trial, &writer);
+    if (!same_outcome(again, outcomes[static_cast<std::size_t>(a.kinematics_trial)]))
+      throw std::runtime_error("trial " + std::to_string(a.kinematics_trial) +
+                               " gave a different outcome when run again (non-determinism)");
+    ground = trial::trial_terrain(trial::trial_terrain_params(cfg), a.seed, a.kinematics_trial);
+  }
+  trials.commit();
+  const std::string resolved = a.out + ".config.yaml";
+  write_file_atomic(resolved, "# resolved trial config of " +
+                                  (a.config.empty() ? std::string("the built-in defaults")
+                                                    : a.config) +
+                                  " (defaults filled in)\n" + write_config(cfg));
+  std::string terrain_csv;
+  if (kin) {
+    kin->commit();
+    terrain_csv = terrain_path_beside(a.kinematics);
+    terrain::write_profile_csv(ground, terrain_csv);
+  }
+
+  // the table
+  const trial::TrialSummary s = trial::summarise(outcomes);
+  std::printf("lrwalk eval: %s\n", a.genotype.c_str());
+  std::printf("  %d trials on %s (seed %llu), torque budget %g N m s, time cap %g s\n",
+              s.trials, cfg.terrain.preset.c_str(), static_cast<unsigned long long>(a.seed),
+              cfg.torque_budget_Nms, cfg.time_cap_s);
+  std::printf("  wall time %.2f s (%.1f trials/s)\n", wall_s, wall_s > 0 ? s.trials / wall_s : 0.0);
+  std::printf("  falls %d / %d = %.1f %%\n", s.falls, s.trials, s.fall_pct);
+  std::printf("  end reasons:");
+  for (const auto& [reason, name] : enum_names(trial::EndReason{}))
+    if (s.end_reasons[static_cast<std::size_t>(reason)] > 0)
+      std::printf(" %s %d", name, s.end_reasons[static_cast<std::size_t>(reason)]);
+  std::printf("\n\n  %-24s %12s %12s %6s\n", "all trials", "mean", "sd", "n");
+  print_row("fitness (m)", s.fitness_m, "%.3f");
+  print_row("C_mt (1)", s.cmt, "%.4f");
+  print_row("speed (m/s)", s.mean_speed_mps, "%.3f");
+  print_row("step length (m)", s.step_length_m, "%.3f");
+  print_row("double stance (%)", s.double_stance_pct, "%.2f");
+  print_row("heel strikes", s.heel_strikes, "%.1f");
+  print_row("torque cost (N m s)", s.torque_cost_Nms, "%.1f");
+  print_row("sim time (s)", s.sim_time_s, "%.2f");
+  std::printf("\n  %-24s %12s %12s %6s\n", "trials without a fall", "mean", "sd", "n");
+  print_row("C_mt (1)", s.walking_cmt, "%.4f");
+  print_row("speed (m/s)", s.walking_speed_mps, "%.3f");
+  print_row("step length (m)", s.walking_step_length_m, "%.3f");
+  print_row("double stance (%)", s.walking_double_stance_pct, "%.2f");
+  std::printf("\n  trials      %s\n  config      %s\n", a.out.c_str(), resolved.c_str());
+  if (kin)
+    std::printf("  kinematics  %s (trial %d, every %d steps)\n  terrain     %s\n",
+                a.kinematics.c_str(), a.kinematics_trial, a.kinematics_every, terrain_csv.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void register_eval(CLI::App& app, Command& cmd) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "eval", "Evaluate a genotype on N random terrains: fall %, C_mt, speed, step length, "
+              "double stance; one CSV row per trial");
+  sub->add_option("genotype", args->genotype, "genotype file (YAML, see genotype_io.hpp)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--config,-c", args->config,
+                  "trial config (YAML), e.g. configs/trial/paper2d_lpd.yaml; default: built-in "
+                  "defaults (paper2d terrain, budget 3000 N m s)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--terrains,-n", args->terrains, "number of trials (terrains)")
+      ->required()
+      ->check(CLI::Range(1, 100000000));
+  sub->add_option("--seed", args->seed, "run seed: trial i uses terrain stream {seed, i}")
+      ->required();
+  sub->add_option("--threads,-j", args->threads,
+                  "OpenMP threads (0: all, or OMP_NUM_THREADS); results do not depend on it")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 4096));
+  sub->add_option("--set", args->overrides,
+                  "override a config key, e.g. --set torque_budget=1000 (repeatable)");
+  sub->add_option("--out,-o", args->out, "per-trial CSV to write")->capture_default_str();
+  sub->add_option("--kinematics", args->kinematics,
+                  "write one trial's kinematics here (CSV) and its terrain beside it "
+                  "(<name>.terrain.csv)");
+  sub->add_option("--kinematics-trial", args->kinematics_trial, "which trial's kinematics")
+      ->capture_default_str();
+  sub->add_option("--kinematics-every", args->kinematics_every,
+                  "write every n-th 0.2 ms step (10: 500 Hz)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000000));
+  sub->callback([&cmd, args] { cmd.run = [args] { return run_eval(*args); }; });
+}
+
+}  // namespace lrwalk::app

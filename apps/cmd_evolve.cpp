@@ -1,0 +1,194 @@
+// lrwalk evolve CONFIG [--set KEY=VALUE ...] [--out DIR] [--threads N]
+// lrwalk evolve --resume DIR
+// lrwalk tournament RUN_DIR [--stage NAME] [--terrains N] [--seed S]
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "lrwalk/core/config.hpp"
+#include "lrwalk/evolve/experiment.hpp"
+#include "lrwalk/trial/evaluate.hpp"
+
+namespace lrwalk::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Ctrl-C asks the run to stop after its next checkpoint (a second Ctrl-C kills as usual).
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) {
+  if (g_stop.exchange(true)) std::_Exit(130);
+}
+
+struct EvolveArgs {
+  std::string config;
+  std::string resume;
+  std::vector<std::string> overrides;
+  std::string out;
+  int threads = -1;
+  bool force = false;
+};
+
+std::string fmt2(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", x);
+  return b;
+}
+
+evolve::Progress make_progress() {
+  const bool tty = ::isatty(STDERR_FILENO);
+  evolve::Progress p;
+  p.message = [tty](const std::string& m) {
+    if (tty) std::fprintf(stderr, "\r\033[K");
+    std::fprintf(stderr, "lrwalk: %s\n", m.c_str());
+  };
+  p.generation = [tty](const evolve::GenerationRecord& r, double eps, double eta_s) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%s gen %d (run gen %lld): best %.2f m, mean %.2f m, falls %.0f%%, %.0f eval/s, "
+                  "ETA %.0f min",
+                  r.stage.c_str(), r.stage_generation, r.generation, r.max_fitness, r.mean_fitness,
+                  r.fall_pct, eps, eta_s / 60.0);
+    if (tty) std::fprintf(stderr, "\r\033[K%s", line);
+    else std::fprintf(stderr, "%s\n", line);
+    std::fflush(stderr);
+  };
+  return p;
+}
+
+void print_summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.yaml");
+  if (!in) return;
+  std::printf("\n== %s/summary.yaml\n", dir.c_str());
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("#", 0) != 0) std::printf("%s\n", line.c_str());
+  std::printf("files: %s (config.yaml, generations.csv, best_<stage>.yaml, tournament_<stage>.csv, "
+              "final_<stage>.csv, summary.yaml)\n",
+              dir.c_str());
+}
+
+int run_dir_experiment(const evolve::ExperimentConfig& cfg, std::uint64_t seed, const fs::path& dir,
+                       int threads, bool resume) {
+  auto ev = parallel::make_openmp_evaluator(cfg.trial, threads >= 0 ? threads : cfg.threads);
+  std::fprintf(stderr, "lrwalk: run seed %llu -> %s\n", static_cast<unsigned long long>(seed),
+               dir.c_str());
+  const bool done = evolve::run_experiment(cfg, seed, dir.string(), *ev, resume, make_progress(),
+                                           &g_stop);
+  if (!done) return 130;
+  print_summary(dir);
+  return 0;
+}
+
+std::vector<std::uint64_t> run_seeds(const evolve::ExperimentConfig& c) {
+  if (!c.seeds.empty()) return c.seeds;
+  std::vector<std::uint64_t> s;
+  for (int r = 0; r < c.runs; ++r) s.push_back(c.seed + static_cast<std::uint64_t>(r));
+  return s;
+}
+
+int run_evolve(const EvolveArgs& a) {
+  std::signal(SIGINT, on_sigint);
+  if (!a.resume.empty()) {
+    // a run directory, or an experiment directory holding seed_* run directories
+    std::vector<fs::path> dirs;
+    if (fs::exists(fs::path(a.resume) / "checkpoint.yaml")) dirs.push_back(a.resume);
+    else if (fs::is_directory(a.resume))
+      for (const auto& e : fs::directory_iterator(a.resume))
+        if (fs::exists(e.path() / "checkpoint.yaml")) dirs.push_back(e.path());
+    if (dirs.empty()) throw InputError(a.resume + ": no checkpoint.yaml to resume from");
+    std::sort(dirs.begin(), dirs.end());
+    for (const auto& d : dirs) {
+      const auto cfg = evolve::load_experiment_config((d / "config.yaml").string());
+      std::ifstream in(d / "config.yaml");
+      std::string first;
+      std::getline(in, first);  // "# resolved config ...; run seed N"
+      const auto pos = first.rfind("run seed ");
+      if (pos == std::string::npos) throw InputError((d / "config.yaml").string() + ": no run seed line");
+      const std::uint64_t seed = std::stoull(first.substr(pos + 9));
+      const int rc = run_dir_experiment(cfg, seed, d, a.threads, true);
+      if (rc) return rc;
+    }
+    return 0;
+  }
+  if (a.config.empty()) throw InputError("evolve: give a CONFIG or --resume RUN_DIR");
+  const auto cfg = evolve::load_experiment_config(a.config, a.overrides);
+  const fs::path out = a.out.empty() ? fs::path("runs") / fs::path(a.config).stem() : fs::path(a.out);
+  const auto seeds = run_seeds(cfg);
+  for (std::uint64_t seed : seeds) {
+    const fs::path dir = seeds.size() == 1 ? out : out / ("seed_" + std::to_string(seed));
+    if (fs::exists(dir / "checkpoint.yaml") && !a.force)
+      throw InputError(dir.string() + ": a run is already there; continue it with `lrwalk evolve "
+                       "--resume " + dir.string() + "` or start over with --force");
+    const int rc = run_dir_experiment(cfg, seed, dir, a.threads, false);
+    if (rc) return rc;
+  }
+  return 0;
+}
+
+struct TournamentArgs {
+  std::string run_dir;
+  std::string stage;
+  int terrains = 1000;
+  std::uint64_t seed = 12345;
+  int threads = -1;
+};
+
+int run_tournament(const TournamentArgs& a) {
+  const fs::path dir(a.run_dir);
+  const auto cfg = evolve::load_experiment_config((dir / "config.yaml").string());
+  const std::string stage = a.stage.empty() ? cfg.stages.back().name : a.stage;
+  auto ev = parallel::make_openmp_evaluator(cfg.trial, a.threads >= 0 ? a.threads : cfg.threads);
+  const auto r = evolve::rerun_tournament(a.run_dir, stage, a.terrains, a.seed, *ev);
+  const trial::TrialSummary s = trial::summarise(r.final_outcomes);
+  std::printf("winner of stage '%s' of %s on %d new terrains (seed %llu)\n", stage.c_str(),
+              a.run_dir.c_str(), s.trials, static_cast<unsigned long long>(a.seed));
+  std::printf("  fall %%          %.1f\n", s.fall_pct);
+  std::printf("  fitness         %.2f +- %.2f m\n", s.fitness_m.mean, s.fitness_m.sd);
+  std::printf("  C_mt            %.4f +- %.4f\n", s.cmt.mean, s.cmt.sd);
+  std::printf("  speed           %.3f +- %.3f m/s (non-falling)\n", s.walking_speed_mps.mean,
+              s.walking_speed_mps.sd);
+  std::printf("  step length     %.3f +- %.3f m\n", s.walking_step_length_m.mean,
+              s.walking_step_length_m.sd);
+  std::printf("  double stance   %.2f +- %.2f %%\n", s.walking_double_stance_pct.mean,
+              s.walking_double_stance_pct.sd);
+  std::printf("  trials          %s/tournament_rerun_%s.csv\n", a.run_dir.c_str(), stage.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void register_evolve(CLI::App& app, Command& cmd) {
+  auto a = std::make_shared<EvolveArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "evolve", "Evolve controllers through the staged pipeline of a config (LPD -> FIL -> prune "
+                "-> post-prune), with tournaments; checkpoints every generation");
+  sub->add_option("config", a->config, "experiment config (YAML), e.g. configs/quickstart.yaml");
+  sub->add_option("--resume", a->resume, "continue the run(s) in this directory")
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--set", a->overrides, "override a config key, e.g. --set stages[0].generations=50 "
+                                         "or --set seed=7 (repeatable)");
+  sub->add_option("--out,-o", a->out, "run directory (default runs/<config name>)");
+  sub->add_option("--threads,-j", a->threads, "threads (default: config's threads; 0 = all cores)");
+  sub->add_flag("--force", a->force, "overwrite an existing run directory");
+  sub->callback([&cmd, a] { cmd.run = [a] { return run_evolve(*a); }; });
+
+  auto t = std::make_shared<TournamentArgs>();
+  CLI::App* ts = app.add_subcommand(
+      "tournament", "Re-evaluate the tournament winner of a run's stage on new terrains");
+  ts->add_option("run_dir", t->run_dir, "run directory of lrwalk evolve")->required()
+      ->check(CLI::ExistingDirectory);
+  ts->add_option("--stage", t->stage, "stage name (default: the last)");
+  ts->add_option("--terrains,-n", t->terrains, "number of new terrains")->capture_default_str();
+  ts->add_option("--seed,-s", t->seed, "seed of the new terrains")->capture_default_str();
+  ts->add_option("--threads,-j", t->threads, "threads (0 = all cores)");
+  ts->callback([&cmd, t] { cmd.run = [t] { return run_tournament(*t); }; });
+}
+
+}  // namespace lrwalk::app

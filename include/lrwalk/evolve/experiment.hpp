@@ -1,0 +1,153 @@
+// An evolution experiment: the paper's staged pipeline LPD -> FIL -> prune -> post-prune (and
+// RSIL runs on a reduced mask), tournaments, checkpoint and resume. One config chains the stages
+// (configs/paper2d/, configs/quickstart.yaml); docs/CONFIG.md lists every key.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lrwalk/evolve/population.hpp"
+#include "lrwalk/evolve/strategy.hpp"
+#include "lrwalk/parallel/evaluator.hpp"
+#include "lrwalk/trial/trial.hpp"
+
+namespace lrwalk::evolve {
+
+/// Where a stage's first population comes from.
+enum class StageInit {
+  pd,         ///< the paper's PD-initialised LPD population (Section 2.7.3)
+  bootstrap,  ///< centred on the previous stage's tournament winner (Section 2.7.4)
+  carry,      ///< the previous stage's last population goes on (pruning, post-pruning)
+};
+constexpr auto enum_names(StageInit) {
+  return std::array{std::pair{StageInit::pd, "pd"}, std::pair{StageInit::bootstrap, "bootstrap"},
+                    std::pair{StageInit::carry, "carry"}};
+}
+
+/// Pruning (Section 2.7.5), active when a stage has `prune` set.
+struct PruneConfig {
+  int every = 10;            ///< prune each member but the elite every n-th generation
+  int recent = 10;           ///< median of the most recent elites ...
+  int reference = 50;        ///< ... against the median elite of the last n generations before
+  double stop_ratio = 0.9;   ///< stop when recent < stop_ratio * reference
+  template <class V>
+  void visit(V& v) {
+    v("every", every, between(1, 1e6));
+    v("recent", recent, between(1, 1e6));
+    v("reference", reference, between(1, 1e6));
+    v("stop_ratio", stop_ratio, between(0, 1));
+  }
+};
+
+/// Picking a stage's winner (end of Section 2.7.3): the elites of the last `elites` generations
+/// on `terrains` new terrains, best mean fitness wins; the winner is then measured on
+/// `final_terrains` new terrains (0: skip).
+struct TournamentConfig {
+  int elites = 50;
+  int terrains = 20;
+  int final_terrains = 1000;
+  template <class V>
+  void visit(V& v) {
+    v("elites", elites, between(1, 1e6));
+    v("terrains", terrains, between(1, 1e7));
+    v("final_terrains", final_terrains, between(0, 1e7));
+  }
+};
+
+/// One stage of the pipeline.
+struct StageConfig {
+  std::string name = "lpd";
+  std::string mask = "lpd";          ///< lpd | fil | a mask file (configs/masks/); for carry: kept
+  StageInit init = StageInit::pd;
+  double bootstrap_sigma = 0.05;     ///< N(0, sigma) on every weight of a bootstrapped population
+  int generations = 500;             ///< length (for pruning stages: the maximum)
+  double torque_budget_Nms = 3000;   ///< C_tau of every evaluation (3000 LPD, 1000 others)
+  StrategyConfig strategy;
+  std::optional<PruneConfig> prune;
+  TournamentConfig tournament;
+  template <class V>
+  void visit(V& v) {
+    v("name", name);
+    v("mask", mask);
+    v("init", init);
+    v("bootstrap_sigma", bootstrap_sigma, at_least(0));
+    v("generations", generations, between(1, 1e7));
+    v("torque_budget", torque_budget_Nms, above(0, "N m s"));
+    v("strategy", strategy);
+    v("prune", prune);
+    v("tournament", tournament);
+  }
+};
+
+/// A whole experiment.
+struct ExperimentConfig {
+  std::uint64_t seed = 1;          ///< run r uses seed + r (or the seeds list)
+  int runs = 1;                    ///< independent runs, each in its own directory
+  std::vector<std::uint64_t> seeds;  ///< explicit seeds (overrides seed and runs)
+  int threads = 0;                 ///< 0: OMP_NUM_THREADS or all cores
+  int checkpoint_every = 1;        ///< generations between checkpoints
+  trial::TrialConfig trial;        ///< the trial (its torque_budget is set per stage)
+  PdPopulationConfig pd_population;
+  std::vector<StageConfig> stages;
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed);
+    v("runs", runs, between(1, 1e6));
+    v("seeds", seeds);
+    v("threads", threads, between(0, 4096));
+    v("checkpoint_every", checkpoint_every, between(1, 1e9));
+    v("trial", trial);
+    v("pd_population", pd_population);
+    v("stages", stages);
+  }
+};
+
+/// Loads and validates an experiment config with `--set` overrides. Throws InputError.
+ExperimentConfig load_experiment_config(const std::string& path,
+                                        const std::vector<std::string>& overrides = {});
+
+/// One line of generations.csv.
+struct GenerationRecord {
+  long long generation = 0;  ///< over the whole run
+  std::string stage;
+  int stage_generation = 0;
+  double max_fitness = 0, mean_fitness = 0, sd_fitness = 0;
+  double fall_pct = 0;
+  long long evaluations = 0;  ///< in the run so far
+  double wall_s = 0;          ///< seconds spent on this generation (not part of the results)
+  int elite_connections = 0;  ///< connections of the generation's best
+  double mean_connections = 0;
+};
+
+/// A stage's result.
+struct StageResult {
+  std::string name;
+  control::Genotype winner;
+  double winner_tournament_mean = 0;
+  std::vector<trial::TrialOutcome> final_outcomes;  ///< the winner on final_terrains terrains
+};
+
+/// Progress callbacks (the app prints them).
+struct Progress {
+  std::function<void(const GenerationRecord&, double evals_per_s, double eta_s)> generation;
+  std::function<void(const std::string& message)> message;
+};
+
+/// Runs (or resumes) one run in run_dir: writes config.yaml (resolved), generations.csv,
+/// pruning.csv, best_<stage>.yaml, tournament_<stage>.csv, final_<stage>.csv, summary.yaml and
+/// checkpoint.yaml. A set stop flag ends the run cleanly after the next checkpoint (returns
+/// false); true when the run is complete.
+bool run_experiment(const ExperimentConfig& config, std::uint64_t run_seed,
+                    const std::string& run_dir, parallel::Evaluator& evaluator, bool resume,
+                    const Progress& progress, const std::atomic<bool>* stop = nullptr);
+
+/// Re-runs the tournament of a stage of a finished (or checkpointed) run directory.
+StageResult rerun_tournament(const std::string& run_dir, const std::string& stage,
+                             int final_terrains, std::uint64_t seed,
+                             parallel::Evaluator& evaluator);
+
+}  // namespace lrwalk::evolve

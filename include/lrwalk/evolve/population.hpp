@@ -1,0 +1,49 @@
+// Initial populations (Sections 2.7.3-2.7.4).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lrwalk/control/genotype.hpp"
+#include "lrwalk/core/config.hpp"
+
+namespace lrwalk::evolve {
+
+/// The paper's PD-initialised LPD population: walking weights equivalent to PD controllers with
+/// the gains below and set points uniform in [set_min, set_max] rad; initiation weights uniform in
+/// [init_min, init_max]; t_init uniform in [0, 2] s; learning rates uniform in
+/// [alpha_min, alpha_max] ("biased around unity").
+struct PdPopulationConfig {
+  std::vector<double> kp_Nm_per_rad = {300, 100, 300, 10, 300, 20};
+  std::vector<double> kd_Nms_per_rad = {15, 0, 15, 0, 0, 1};
+  double set_min_rad = -1.0, set_max_rad = 1.0;
+  double init_min = -1.0, init_max = 1.0;
+  double alpha_min = 0.8, alpha_max = 1.2;
+  template <class V>
+  void visit(V& v) {
+    v("kp", kp_Nm_per_rad, at_least(0, "N m/rad"));
+    v("kd", kd_Nms_per_rad, at_least(0, "N m s/rad"));
+    v("set_min", set_min_rad);
+    v("set_max", set_max_rad);
+    v("init_min", init_min);
+    v("init_max", init_max);
+    v("alpha_min", alpha_min, above(0));
+    v("alpha_max", alpha_max, above(0));
+  }
+};
+
+/// count PD-initialised LPD genotypes for a layout, drawn from streams keyed by (seed, 0, index).
+std::vector<control::Genotype> pd_lpd_population(const control::ChannelLayout& layout,
+                                                 const PdPopulationConfig& cfg, int count,
+                                                 std::uint64_t seed);
+
+/// Bootstrapping (Section 2.7.4): count genotypes on the given mask centred on `centre` (its
+/// weights where both masks connect, zero elsewhere), with N(0, sigma) added to every connected
+/// weight of walk and init, drawn from streams keyed by (seed, stage, index); member 0 is the centre itself (on the new mask) when keep_centre.
+std::vector<control::Genotype> bootstrap_population(const control::Genotype& centre,
+                                                    const control::ConnectionMask& mask,
+                                                    const std::string& mask_name, double sigma,
+                                                    int count, std::uint64_t seed,
+                                                    std::uint64_t stage, bool keep_centre);
+
+}  // namespace lrwalk::evolve

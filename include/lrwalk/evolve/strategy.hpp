@@ -1,0 +1,69 @@
+// The paper's evolution strategy (Section 2.7.3): rank, keep the top 20% as parents, copy the
+// best unchanged (elitism, switchable), and make every other child by discrete crossover of two
+// random parents (25%), Gaussian mutation of one random parent (25%), or crossover followed by
+// mutation (50%). Mutation adds N(0, sigma * alpha_n) to the genes of network n; the learning
+// rates alpha_n are genes themselves and are mutated log-normally first (docs/EVOLUTION.md).
+//
+// Every random draw comes from a stream keyed by (run seed, generation, child, purpose), so a
+// generation is the same whatever order or thread makes its children.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lrwalk/control/genotype.hpp"
+#include "lrwalk/core/config.hpp"
+#include "lrwalk/core/rng.hpp"
+
+namespace lrwalk::evolve {
+
+/// Operator settings of one stage.
+struct StrategyConfig {
+  int population = 150;
+  double parent_fraction = 0.2;   ///< top share of the ranked population that breeds
+  bool elitism = true;            ///< copy the best unchanged (3D runs turn it off)
+  double p_crossover = 0.25;      ///< crossover only
+  double p_mutation = 0.25;       ///< mutation only (the rest: crossover then mutation)
+  double sigma = 0.05;            ///< mutation size (0.05 LPD, 0.005 FIL/SIL/RSIL)
+  double alpha_tau = 0.1;         ///< log-normal step of the learning rates: a *= exp(tau N(0,1))
+  double t_init_sigma_s = 0.05;   ///< mutation size of t_init (s), reflected into [0, 2]
+  template <class V>
+  void visit(V& v) {
+    v("population", population, between(2, 1e6));
+    v("parent_fraction", parent_fraction, Range{0, 1, true, false, ""});
+    v("elitism", elitism);
+    v("p_crossover", p_crossover, between(0, 1));
+    v("p_mutation", p_mutation, between(0, 1));
+    v("sigma", sigma, at_least(0));
+    v("alpha_tau", alpha_tau, at_least(0));
+    v("t_init_sigma", t_init_sigma_s, at_least(0, "s"));
+  }
+};
+
+/// How a child was made (for statistics and tests).
+enum class Operator { elite, crossover, mutation, crossover_mutation };
+
+/// Indices of the population ranked best first (ties keep the lower index first).
+std::vector<int> rank_by_fitness(const std::vector<double>& fitness);
+
+/// Number of parents: the top parent_fraction of the population (at least 1).
+int parent_count(const StrategyConfig& cfg, int population);
+
+/// Discrete crossover: every connection (its mask bit and its walk and init weights) and every
+/// other gene is taken from either parent with probability 1/2.
+control::Genotype crossover(const control::Genotype& a, const control::Genotype& b, Rng& rng);
+
+/// Gaussian mutation in place: alpha_n *= exp(alpha_tau N(0,1)); every connected weight of
+/// network n (walk and init) += N(0, sigma alpha_n); t_init += N(0, t_init_sigma) reflected into
+/// [0, 2]; angle-output PD gains += N(0, sigma alpha_n) kept >= 0. Masked weights stay zero.
+void mutate(control::Genotype& g, const StrategyConfig& cfg, Rng& rng);
+
+/// The next generation from the current one (genotypes with their fitness, in any order).
+/// Child 0 is the elite when elitism is on. ops (optional) receives how each child was made.
+std::vector<control::Genotype> next_generation(const std::vector<control::Genotype>& current,
+                                               const std::vector<double>& fitness,
+                                               const StrategyConfig& cfg, std::uint64_t run_seed,
+                                               std::uint64_t generation,
+                                               std::vector<Operator>* ops = nullptr);
+
+}  // namespace lrwalk::evolve

@@ -1,0 +1,601 @@
+#include "lrwalk/evolve/experiment.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/core/io.hpp"
+#include "lrwalk/core/rng.hpp"
+#include "lrwalk/evolve/pruning.hpp"
+#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/terrain/presets.hpp"
+#include "lrwalk/trial/evaluate.hpp"
+
+namespace lrwalk::evolve {
+
+namespace fs = std::filesystem;
+using control::Genotype;
+using trial::TrialOutcome;
+
+// ---- config ---------------------------------------------------------------------------------------
+
+ExperimentConfig load_experiment_config(const std::string& path,
+                                        const std::vector<std::string>& overrides) {
+  YamlDoc doc = load_yaml_file(path);
+  for (const auto& o : overrides) apply_override(doc, o);
+  ExperimentConfig c = read_config<ExperimentConfig>(doc);
+  const auto line = [&](const char* key) { return detail::node_line(doc.root[key]); };
+  if (c.stages.empty())
+    throw InputError(doc.file, line("stages"), "stages", "a list of at least one stage", "none");
+  const auto& layout = model2d::sensor_layout();
+  std::set<std::string> names;
+  for (std::size_t s = 0; s < c.stages.size(); ++s) {
+    const StageConfig& st = c.stages[s];
+    const std::string key = "stages[" + std::to_string(s) + "]";
+    const int ln = detail::node_line(doc.root["stages"][s]);
+    if (st.name.empty() || !names.insert(st.name).second)
+      throw InputError(doc.file, ln, key + ".name", "a unique stage name", "'" + st.name + "'");
+    if (s == 0 && st.init == StageInit::carry)
+      throw InputError(doc.file, ln, key + ".init", "pd or bootstrap for the first stage", "carry");
+    if (st.init != StageInit::carry) {
+      try {
+        (void)control::mask_by_name(st.mask, layout);
+      } catch (const InputError& e) {
+        throw InputError(doc.file, ln, key + ".mask", "lpd, fil or a mask file", e.what());
+      }
+    }
+    if (st.init == StageInit::bootstrap && s == 0)
+      throw InputError(doc.file, ln, key + ".init",
+                       "a previous stage whose winner the population is centred on", "bootstrap");
+    if (st.prune && s == 0)
+      throw InputError(doc.file, ln, key + ".prune", "a previous stage (the pruning reference)",
+                       "pruning in the first stage");
+    if (st.strategy.p_crossover + st.strategy.p_mutation > 1.0)
+      throw InputError(doc.file, ln, key + ".strategy", "p_crossover + p_mutation <= 1",
+                       std::to_string(st.strategy.p_crossover + st.strategy.p_mutation));
+    if (st.strategy.population != c.stages[0].strategy.population)
+      throw InputError(doc.file, ln, key + ".strategy.population",
+                       "the same population size in every stage",
+                       std::to_string(st.strategy.population));
+  }
+  try {
+    (void)terrain::load_terrain_preset(c.trial.terrain.preset);
+  } catch (const InputError& e) {
+    throw InputError(doc.file, line("trial"), "trial.terrain.preset", "a terrain preset", e.what());
+  }
+  if (c.pd_population.kp_Nm_per_rad.size() != 6 || c.pd_population.kd_Nms_per_rad.size() != 6)
+    throw InputError(doc.file, line("pd_population"), "pd_population.kp/kd", "6 values each",
+                     "another count");
+  return c;
+}
+
+// ---- run state and checkpoint ---------------------------------------------------------------------
+
+namespace {
+
+constexpr int kCheckpointVersion = 1;
+
+std::string fmt(double x) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+std::uint64_t fnv1a(std::string_view s) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char ch : s) {
+    h ^= ch;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string hex(std::uint64_t x) {
+  std::ostringstream o;
+  o << std::hex << x;
+  return o.str();
+}
+
+// Everything needed to continue a run exactly where it stopped.
+struct RunState {
+  int stage = 0;                 // current stage
+  int stage_generation = 0;      // next generation of the stage to evaluate
+  long long generation = 0;      // next generation of the run
+  long long evaluations = 0;
+  long long generation_rows = 0; // lines of generations.csv after the header
+  bool stage_started = false;    // the stage's first population exists
+  std::vector<Genotype> population;      // to be evaluated next
+  std::vector<double> elite_fitness;     // best fitness of each generation of this stage
+  std::vector<Genotype> elites;          // the last tournament.elites elites of this stage
+  std::vector<long long> elite_generation;
+  std::vector<double> previous_elite_fitness;  // of the previous stage (pruning reference)
+  std::map<std::string, Genotype> winners;     // completed stages
+};
+
+YAML::Node genotype_list(const std::vector<Genotype>& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (const auto& g : v) n.push_back(control::genotype_to_yaml(g));
+  return n;
+}
+
+YAML::Node number_list(const std::vector<double>& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (double x : v) n.push_back(fmt(x));
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+
+std::string checkpoint_text(const RunState& s, const std::string& config_hash) {
+  YAML::Node n;
+  n["lrwalk_checkpoint"] = kCheckpointVersion;
+  n["config_hash"] = config_hash;
+  n["stage"] = s.stage;
+  n["stage_generation"] = s.stage_generation;
+  n["generation"] = s.generation;
+  n["evaluations"] = s.evaluations;
+  n["generation_rows"] = s.generation_rows;
+  n["stage_started"] = s.stage_started;
+  n["elite_fitness"] = number_list(s.elite_fitness);
+  n["previous_elite_fitness"] = number_list(s.previous_elite_fitness);
+  YAML::Node eg(YAML::NodeType::Sequence);
+  for (auto g : s.elite_generation) eg.push_back(g);
+  eg.SetStyle(YAML::EmitterStyle::Flow);
+  n["elite_generation"] = eg;
+  n["elites"] = genotype_list(s.elites);
+  n["population"] = genotype_list(s.population);
+  YAML::Node w(YAML::NodeType::Map);
+  for (const auto& [name, g] : s.winners) w[name] = control::genotype_to_yaml(g);
+  n["winners"] = w;
+  YAML::Emitter e;
+  e.SetStringFormat(YAML::Literal);
+  e << n;
+  std::string body = std::string(e.c_str()) + "\n";
+  return body + "checksum: " + hex(fnv1a(body)) + "\n";
+}
+
+RunState parse_checkpoint(const std::string& path, const std::string& config_hash) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read checkpoint");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const auto pos = text.rfind("checksum: ");
+  if (pos == std::string::npos || text.back() != '\n')
+    throw InputError(path + ": corrupt checkpoint (no checksum line); refusing to resume");
+  const std::string body = text.substr(0, pos);
+  const std::string sum = text.substr(pos + 10, text.size() - pos - 11);
+  if (hex(fnv1a(body)) != sum)
+    throw InputError(path + ": corrupt checkpoint (checksum mismatch); refusing to resume");
+  RunState s;
+  try {
+    const YAML::Node n = YAML::Load(body);
+    if (n["lrwalk_checkpoint"].as<int>() != kCheckpointVersion)
+      throw InputError(path + ": checkpoint format version differs; refusing to resume");
+    if (n["config_hash"].as<std::string>() != config_hash)
+      throw InputError(path + ": checkpoint was written for a different config (config.yaml "
+                              "changed); refusing to resume");
+    s.stage = n["stage"].as<int>();
+    s.stage_generation = n["stage_generation"].as<int>();
+    s.generation = n["generation"].as<long long>();
+    s.evaluations = n["evaluations"].as<long long>();
+    s.generation_rows = n["generation_rows"].as<long long>();
+    s.stage_started = n["stage_started"].as<bool>();
+    for (const auto& x : n["elite_fitness"]) s.elite_fitness.push_back(std::stod(x.as<std::string>()));
+    for (const auto& x : n["previous_elite_fitness"])
+      s.previous_elite_fitness.push_back(std::stod(x.as<std::string>()));
+    for (const auto& x : n["elite_generation"]) s.elite_generation.push_back(x.as<long long>());
+    for (const auto& x : n["elites"]) s.elites.push_back(control::parse_genotype(x.as<std::string>(), path));
+    for (const auto& x : n["population"])
+      s.population.push_back(control::parse_genotype(x.as<std::string>(), path));
+    for (auto it = n["winners"].begin(); it != n["winners"].end(); ++it)
+      s.winners.emplace(it->first.as<std::string>(),
+                        control::parse_genotype(it->second.as<std::string>(), path));
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": corrupt checkpoint (" + e.msg + "); refusing to resume");
+  }
+  return s;
+}
+
+std::string generations_header() {
+  return "generation,stage,stage_generation,max_fitness,mean_fitness,sd_fitness,fall_pct,"
+         "evaluations,wall_s,elite_connections,mean_connections\n";
+}
+
+std::string generation_row(const GenerationRecord& r) {
+  CsvRow row;
+  row.add(r.generation).add(r.stage).add(r.stage_generation).add(r.max_fitness)
+      .add(r.mean_fitness).add(r.sd_fitness).add(r.fall_pct).add(r.evaluations).add(r.wall_s)
+      .add(r.elite_connections).add(r.mean_connections);
+  return row.take();
+}
+
+// the first n data lines of a CSV (header kept); used to cut generations.csv back on resume
+void truncate_csv(const fs::path& p, long long n) {
+  std::ifstream in(p);
+  std::string text, line;
+  long long k = -1;
+  while (k < n && std::getline(in, line)) {
+    text += line + "\n";
+    ++k;
+  }
+  in.close();
+  write_file_atomic(p.string(), text);
+}
+
+void append(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::app);
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write " + p.string());
+}
+
+std::string mask_bits(const control::ConnectionMask& m) {
+  std::string s;
+  for (int n = 0; n < m.num_networks(); ++n) {
+    if (n) s += '|';
+    for (int i = 0; i < m.num_inputs(); ++i) s += m(n, i) ? '1' : '0';
+  }
+  return s;
+}
+
+}  // namespace
+
+// ---- the tournament -------------------------------------------------------------------------------
+
+namespace {
+
+StageResult tournament(const std::vector<Genotype>& elites, const std::vector<long long>& gens,
+                       const StageConfig& st, int stage_index, std::uint64_t seed,
+                       int final_terrains, parallel::Evaluator& ev, const fs::path& dir) {
+  // distinct candidates (elitism copies the same best for many generations)
+  std::vector<int> cand;
+  std::vector<std::string> texts;
+  for (int i = 0; i < static_cast<int>(elites.size()); ++i) {
+    std::string t = control::genotype_to_yaml(elites[i]);
+    bool dup = false;
+    for (const auto& u : texts) dup = dup || u == t;
+    if (!dup) {
+      cand.push_back(i);
+      texts.push_back(std::move(t));
+    }
+  }
+  // every candidate on the same new terrains
+  const int nt = st.tournament.terrains;
+  std::vector<parallel::EvalTask> tasks;
+  for (int c : cand)
+    for (int j = 0; j < nt; ++j)
+      tasks.push_back({&elites[c],
+                       {seed, static_cast<std::uint64_t>(stage_index), static_cast<std::uint64_t>(j),
+                        static_cast<std::uint64_t>(parallel::TerrainKind::tournament)},
+                       st.torque_budget_Nms});
+  std::vector<TrialOutcome> out(tasks.size());
+  ev.evaluate(tasks, out);
+  std::string csv = "candidate,generation,mean_fitness_m,sd_fitness_m,fall_pct\n";
+  int best = 0;
+  double best_mean = -1e300;
+  for (std::size_t k = 0; k < cand.size(); ++k) {
+    std::vector<TrialOutcome> mine(out.begin() + static_cast<long>(k * nt),
+                                   out.begin() + static_cast<long>((k + 1) * nt));
+    const trial::TrialSummary s = trial::summarise(mine);
+    CsvRow row;
+    csv += row.add(static_cast<int>(k)).add(gens[cand[k]]).add(s.fitness_m.mean)
+               .add(s.fitness_m.sd).add(s.fall_pct).take();
+    if (s.fitness_m.mean > best_mean) {
+      best_mean = s.fitness_m.mean;
+      best = static_cast<int>(k);
+    }
+  }
+  write_file_atomic((dir / ("tournament_" + st.name + ".csv")).string(), csv);
+  StageResult r;
+  r.name = st.name;
+  r.winner = elites[cand[best]];
+  r.winner_tournament_mean = best_mean;
+  // the winner on many new terrains
+  if (final_terrains > 0) {
+    std::vector<parallel::EvalTask> ft;
+    for (int j = 0; j < final_terrains; ++j)
+      ft.push_back({&r.winner,
+                    {seed, static_cast<std::uint64_t>(stage_index), static_cast<std::uint64_t>(j),
+                     static_cast<std::uint64_t>(parallel::TerrainKind::final)},
+                    st.torque_budget_Nms});
+    r.final_outcomes.resize(ft.size());
+    ev.evaluate(ft, r.final_outcomes);
+    std::string fcsv = trial::trials_csv_header();
+    for (int j = 0; j < final_terrains; ++j) fcsv += trial::trials_csv_row(j, seed, r.final_outcomes[j]);
+    write_file_atomic((dir / ("final_" + st.name + ".csv")).string(), fcsv);
+  }
+  control::save_genotype(r.winner, (dir / ("best_" + st.name + ".yaml")).string());
+  return r;
+}
+
+void write_summary(const fs::path& dir, const std::vector<StageResult>& results,
+                   std::uint64_t seed) {
+  std::ostringstream o;
+  o << "# lrwalk evolve: per stage, the tournament winner and its figures on the final terrains\n";
+  o << "seed: " << seed << "\nstages:\n";
+  for (const auto& r : results) {
+    const trial::TrialSummary s = trial::summarise(r.final_outcomes);
+    o << "  " << r.name << ":\n"
+      << "    winner: best_" << r.name << ".yaml\n"
+      << "    connections: " << r.winner.mask.count() << "\n"
+      << "    nonlocal_connections: " << r.winner.mask.count_nonlocal(r.winner.layout) << "\n"
+      << "    tournament_mean_fitness_m: " << fmt(r.winner_tournament_mean) << "\n"
+      << "    final_terrains: " << s.trials << "\n";
+    auto ms = [](const trial::MetricStats& m) {
+      return "{mean: " + fmt(m.mean) + ", sd: " + fmt(m.sd) + ", n: " + std::to_string(m.n) + "}";
+    };
+    if (s.trials > 0)
+      o << "    fall_pct: " << fmt(s.fall_pct) << "\n"
+        << "    fitness_m: " << ms(s.fitness_m) << "\n"
+        << "    cmt: " << ms(s.cmt) << "\n"
+        << "    speed_mps: " << ms(s.walking_speed_mps) << "   # non-falling trials\n"
+        << "    step_length_m: " << ms(s.walking_step_length_m) << "\n"
+        << "    double_stance_pct: " << ms(s.walking_double_stance_pct) << "\n";
+  }
+  write_file_atomic((dir / "summary.yaml").string(), o.str());
+}
+
+}  // namespace
+
+// ---- the run --------------------------------------------------------------------------------------
+
+bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::string& run_dir,
+                    parallel::Evaluator& ev, bool resume, const Progress& progress,
+                    const std::atomic<bool>* stop) {
+  const fs::path dir(run_dir);
+  fs::create_directories(dir);
+  const std::string config_text = write_config(cfg);
+  const std::string config_hash = hex(fnv1a(config_text));
+  const fs::path ckpt = dir / "checkpoint.yaml";
+  const fs::path gens_csv = dir / "generations.csv";
+  const fs::path prune_csv = dir / "pruning.csv";
+  const auto& layout = model2d::sensor_layout();
+  auto say = [&](const std::string& m) {
+    if (progress.message) progress.message(m);
+  };
+
+  RunState s;
+  if (resume) {
+    s = parse_checkpoint(ckpt.string(), config_hash);
+    truncate_csv(gens_csv, s.generation_rows);
+    say("resuming at stage '" + cfg.stages[s.stage].name + "', generation " +
+        std::to_string(s.stage_generation));
+  } else {
+    write_file_atomic((dir / "config.yaml").string(),
+                      "# resolved config (defaults filled in); run seed " + std::to_string(seed) +
+                          "\n" + config_text);
+    write_file_atomic(gens_csv.string(), generations_header());
+    write_file_atomic(prune_csv.string(), "generation,stage_generation,elite_connections,"
+                                          "elite_nonlocal,mean_connections,elite_mask\n");
+  }
+  auto save = [&]() { write_file_atomic(ckpt.string(), checkpoint_text(s, config_hash)); };
+
+  std::vector<StageResult> results;
+  // winners of stages completed before a resume are in the state; their final figures are
+  // re-read from the summary only for reporting, so recompute nothing here
+  for (int k = 0; k < s.stage; ++k) {
+    StageResult r;
+    r.name = cfg.stages[k].name;
+    r.winner = s.winners.at(r.name);
+    results.push_back(std::move(r));
+  }
+  // final outcomes of finished stages, for summary.yaml
+  for (auto& r : results) {
+    const fs::path f = dir / ("final_" + r.name + ".csv");
+    std::ifstream in(f);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::vector<std::string> c;
+      std::stringstream ls(line);
+      for (std::string x; std::getline(ls, x, ',');) c.push_back(x);
+      if (c.size() < 12) continue;
+      TrialOutcome o;
+      o.fitness_m = std::stod(c[2]);
+      o.fell = c[3] == "1";
+      o.cmt = std::stod(c[5]);
+      o.mean_speed_mps = std::stod(c[6]);
+      o.step_length_m = std::stod(c[7]);
+      o.double_stance_pct = std::stod(c[8]);
+      r.final_outcomes.push_back(o);
+    }
+  }
+
+  const int pop_size = cfg.stages[0].strategy.population;
+  const auto t_run = std::chrono::steady_clock::now();
+  long long gens_this_session = 0;
+
+  for (; s.stage < static_cast<int>(cfg.stages.size()); ++s.stage) {
+    const StageConfig& st = cfg.stages[s.stage];
+    // first population of the stage
+    if (!s.stage_started) {
+      if (st.init == StageInit::pd) {
+        s.population = pd_lpd_population(layout, cfg.pd_population, pop_size, seed);
+        const auto mask = control::mask_by_name(st.mask, layout);
+        if (!(mask == control::ConnectionMask::lpd(layout)))
+          for (auto& g : s.population) {
+            g.mask = mask;
+            g.mask_name = st.mask;
+          }
+      } else if (st.init == StageInit::bootstrap) {
+        const Genotype& centre = s.winners.at(cfg.stages[s.stage - 1].name);
+        s.population = bootstrap_population(centre, control::mask_by_name(st.mask, layout), st.mask,
+                                            st.bootstrap_sigma, pop_size, seed,
+                                            static_cast<std::uint64_t>(s.stage), false);
+      }  // carry: the population bred at the end of the previous stage goes on
+      s.stage_started = true;
+      s.stage_generation = 0;
+      s.elites.clear();
+      s.elite_generation.clear();
+      s.elite_fitness.clear();
+      save();
+    }
+    say("stage '" + st.name + "' (" + std::to_string(st.generations) + " generations" +
+        (st.prune ? " at most, pruning" : "") + ", mask " + st.mask + ", C_tau " +
+        fmt(st.torque_budget_Nms) + " N m s)");
+
+    bool stage_over = s.stage_generation >= st.generations;
+    while (!stage_over) {
+      const auto t0 = std::chrono::steady_clock::now();
+      // pruning: every `every`-th generation, one link off each member but the elite
+      if (st.prune && s.stage_generation % st.prune->every == 0)
+        for (std::size_t i = st.strategy.elitism ? 1 : 0; i < s.population.size(); ++i) {
+          Rng rng(StreamPurpose::pruning, {seed, static_cast<std::uint64_t>(s.generation), i});
+          prune_one(s.population[i], rng);
+        }
+      // evaluate: each member on a fresh terrain of its own
+      std::vector<parallel::EvalTask> tasks(s.population.size());
+      for (std::size_t i = 0; i < tasks.size(); ++i)
+        tasks[i] = {&s.population[i],
+                    {seed, static_cast<std::uint64_t>(s.generation), i,
+                     static_cast<std::uint64_t>(parallel::TerrainKind::evolution)},
+                    st.torque_budget_Nms};
+      std::vector<TrialOutcome> out(tasks.size());
+      ev.evaluate(tasks, out);
+      s.evaluations += static_cast<long long>(tasks.size());
+
+      // statistics of the generation
+      std::vector<double> fit(out.size());
+      double sum = 0, conn = 0;
+      int falls = 0;
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        fit[i] = out[i].fitness_m;
+        sum += fit[i];
+        falls += out[i].fell;
+        conn += s.population[i].mask.count();
+      }
+      const double mean = sum / static_cast<double>(fit.size());
+      double var = 0;
+      for (double f : fit) var += (f - mean) * (f - mean);
+      const int best = rank_by_fitness(fit)[0];
+      GenerationRecord rec;
+      rec.generation = s.generation;
+      rec.stage = st.name;
+      rec.stage_generation = s.stage_generation;
+      rec.max_fitness = fit[best];
+      rec.mean_fitness = mean;
+      rec.sd_fitness = fit.size() > 1 ? std::sqrt(var / static_cast<double>(fit.size() - 1)) : 0.0;
+      rec.fall_pct = 100.0 * falls / static_cast<double>(fit.size());
+      rec.evaluations = s.evaluations;
+      rec.elite_connections = s.population[best].mask.count();
+      rec.mean_connections = conn / static_cast<double>(fit.size());
+
+      // elites for the tournament and the pruning rule
+      s.elite_fitness.push_back(fit[best]);
+      s.elites.push_back(s.population[best]);
+      s.elite_generation.push_back(s.generation);
+      if (static_cast<int>(s.elites.size()) > st.tournament.elites) {
+        s.elites.erase(s.elites.begin());
+        s.elite_generation.erase(s.elite_generation.begin());
+      }
+      if (st.prune) {
+        CsvRow row;
+        append(prune_csv, row.add(s.generation).add(s.stage_generation).add(rec.elite_connections)
+                              .add(s.population[best].mask.count_nonlocal(layout))
+                              .add(rec.mean_connections).add(mask_bits(s.population[best].mask))
+                              .take());
+      }
+      ++s.stage_generation;
+      ++s.generation;
+      stage_over = s.stage_generation >= st.generations;
+      if (st.prune && static_cast<int>(s.elite_fitness.size()) >= st.prune->recent) {
+        const std::vector<double> recent(s.elite_fitness.end() - st.prune->recent,
+                                         s.elite_fitness.end());
+        if (pruning_should_stop(recent, s.previous_elite_fitness, st.prune->stop_ratio)) {
+          stage_over = true;
+          say("pruning stopped at stage generation " + std::to_string(s.stage_generation) +
+              ": median of the last " + std::to_string(st.prune->recent) + " elites " +
+              fmt(median(recent)) + " m < " + fmt(st.prune->stop_ratio) + " x " +
+              fmt(median(s.previous_elite_fitness)) + " m");
+        }
+      }
+      // breed the next population (it continues into a carried stage)
+      s.population = next_generation(s.population, fit, st.strategy, seed,
+                                     static_cast<std::uint64_t>(s.generation - 1));
+      rec.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      append(gens_csv, generation_row(rec));
+      ++s.generation_rows;
+      ++gens_this_session;
+      if (stage_over) s.stage_generation = st.generations;  // marks the stage's evolution done
+      if (stage_over || s.generation % cfg.checkpoint_every == 0) save();
+      if (progress.generation) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run).count();
+        long long left = st.generations - s.stage_generation;
+        for (std::size_t k = s.stage + 1; k < cfg.stages.size(); ++k) left += cfg.stages[k].generations;
+        const double per_gen = el / static_cast<double>(gens_this_session);
+        progress.generation(rec, static_cast<double>(tasks.size()) / rec.wall_s,
+                            per_gen * static_cast<double>(left));
+      }
+      if (stop && stop->load() && !stage_over) {
+        save();
+        say("stopped; resume with: lrwalk evolve --resume " + run_dir);
+        return false;
+      }
+    }
+    // the stage's winner
+    s.previous_elite_fitness.assign(
+        s.elite_fitness.end() -
+            std::min<long>(static_cast<long>(s.elite_fitness.size()),
+                           cfg.stages.size() > static_cast<std::size_t>(s.stage + 1) &&
+                                   cfg.stages[s.stage + 1].prune
+                               ? cfg.stages[s.stage + 1].prune->reference
+                               : 50),
+        s.elite_fitness.end());
+    say("tournament of stage '" + st.name + "': " + std::to_string(s.elites.size()) +
+        " elites on " + std::to_string(st.tournament.terrains) + " terrains, winner on " +
+        std::to_string(st.tournament.final_terrains));
+    StageResult r = tournament(s.elites, s.elite_generation, st, s.stage, seed,
+                               st.tournament.final_terrains, ev, dir);
+    s.winners[st.name] = r.winner;
+    results.push_back(std::move(r));
+    write_summary(dir, results, seed);
+    s.stage_started = false;
+    // the state now points at the next stage
+    ++s.stage;
+    save();
+    --s.stage;
+    if (stop && stop->load() && s.stage + 1 < static_cast<int>(cfg.stages.size())) {
+      say("stopped; resume with: lrwalk evolve --resume " + run_dir);
+      return false;
+    }
+  }
+  return true;
+}
+
+StageResult rerun_tournament(const std::string& run_dir, const std::string& stage,
+                             int final_terrains, std::uint64_t seed,
+                             parallel::Evaluator& evaluator) {
+  const fs::path dir(run_dir);
+  const ExperimentConfig cfg = load_experiment_config((dir / "config.yaml").string());
+  const std::string config_hash = hex(fnv1a(write_config(cfg)));
+  const RunState s = parse_checkpoint((dir / "checkpoint.yaml").string(), config_hash);
+  int idx = -1;
+  for (std::size_t k = 0; k < cfg.stages.size(); ++k)
+    if (cfg.stages[k].name == stage) idx = static_cast<int>(k);
+  if (idx < 0) throw InputError(run_dir + ": no stage '" + stage + "' in config.yaml");
+  if (!s.winners.count(stage))
+    throw InputError(run_dir + ": stage '" + stage + "' has not finished yet");
+  // the winner of the stage on new terrains of the requested seed
+  StageResult r;
+  r.name = stage;
+  r.winner = s.winners.at(stage);
+  std::vector<parallel::EvalTask> ft;
+  for (int j = 0; j < final_terrains; ++j)
+    ft.push_back({&r.winner,
+                  {seed, static_cast<std::uint64_t>(idx), static_cast<std::uint64_t>(j),
+                   static_cast<std::uint64_t>(parallel::TerrainKind::eval)},
+                  cfg.stages[idx].torque_budget_Nms});
+  r.final_outcomes.resize(ft.size());
+  evaluator.evaluate(ft, r.final_outcomes);
+  std::string csv = trial::trials_csv_header();
+  for (int j = 0; j < final_terrains; ++j) csv += trial::trials_csv_row(j, seed, r.final_outcomes[j]);
+  write_file_atomic((dir / ("tournament_rerun_" + stage + ".csv")).string(), csv);
+  return r;
+}
+
+}  // namespace lrwalk::evolve

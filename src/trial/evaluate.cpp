@@ -1,0 +1,140 @@
+#include "lrwalk/trial/evaluate.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <stdexcept>
+
+#include "lrwalk/core/io.hpp"
+#include "lrwalk/core/rng.hpp"
+#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/terrain/presets.hpp"
+
+namespace lrwalk::trial {
+
+terrain::Terrain2dParams trial_terrain_params(const TrialConfig& config) {
+  terrain::Terrain2dParams p = terrain::load_terrain_preset(config.terrain.preset);
+  if (config.terrain.length_m) p.length_m = *config.terrain.length_m;
+  terrain::validate(p, "terrain.length");
+  return p;
+}
+
+terrain::Profile trial_terrain(const terrain::Terrain2dParams& params, std::uint64_t seed,
+                               int index) {
+  Rng rng(StreamPurpose::terrain, {seed, static_cast<std::uint64_t>(index)});
+  return terrain::generate_profile(params, rng);
+}
+
+TrialOutcome run_trial_on_terrain(const control::Genotype& genotype, const TrialConfig& config,
+                                  std::uint64_t seed, int index, KinematicsSink* sink) {
+  const model2d::Model2d model = model2d::make_model(config.model);
+  const control::LinearReactiveController controller(genotype);
+  const terrain::Profile ground = trial_terrain(trial_terrain_params(config), seed, index);
+  return run_trial(model, controller, ground, config, sink);
+}
+
+std::vector<TrialOutcome> evaluate_on_terrains(const control::Genotype& genotype,
+                                               const TrialConfig& config, std::uint64_t seed,
+                                               int n_terrains, int threads) {
+  if (genotype.layout.num_inputs() != model2d::kNumInputs2d ||
+      genotype.layout.num_networks() != model2d::kNumNetworks2d)
+    throw std::invalid_argument("evaluate_on_terrains: not a 2D genotype (model '" +
+                                genotype.layout.model + "')");
+  if (n_terrains <= 0) return {};
+  // everything shared is built once and only read by the threads
+  const model2d::Model2d model = model2d::make_model(config.model);
+  const control::LinearReactiveController controller(genotype);
+  const terrain::Terrain2dParams params = trial_terrain_params(config);
+  const int n_threads = threads > 0 ? threads : omp_get_max_threads();
+
+  std::vector<TrialOutcome> out(static_cast<std::size_t>(n_terrains));
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic) num_threads(n_threads)
+  for (int i = 0; i < n_terrains; ++i) {
+    try {
+      const terrain::Profile ground = trial_terrain(params, seed, i);
+      out[static_cast<std::size_t>(i)] = run_trial(model, controller, ground, config);
+    } catch (...) {
+      // exceptions must not leave an OpenMP region; keep the first and rethrow after it
+#pragma omp critical(lrwalk_evaluate_failure)
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  return out;
+}
+
+MetricStats metric_stats(std::span<const double> values) {
+  MetricStats s;
+  double sum = 0.0;
+  for (double x : values)
+    if (std::isfinite(x)) {
+      sum += x;
+      ++s.n;
+    }
+  if (s.n == 0) {
+    s.mean = s.sd = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
+  s.mean = sum / s.n;
+  double ss = 0.0;
+  for (double x : values)
+    if (std::isfinite(x)) ss += (x - s.mean) * (x - s.mean);
+  s.sd = s.n > 1 ? std::sqrt(ss / (s.n - 1)) : 0.0;
+  return s;
+}
+
+TrialSummary summarise(std::span<const TrialOutcome> outcomes) {
+  TrialSummary s;
+  s.trials = static_cast<int>(outcomes.size());
+  for (const TrialOutcome& o : outcomes) {
+    s.falls += o.fell ? 1 : 0;
+    ++s.end_reasons[static_cast<std::size_t>(o.reason)];
+  }
+  s.fall_pct = s.trials > 0 ? 100.0 * s.falls / s.trials : std::numeric_limits<double>::quiet_NaN();
+  // one metric over all trials, or over the ones that did not fall
+  std::vector<double> v;
+  v.reserve(outcomes.size());
+  auto stats = [&](auto field, bool walking_only) {
+    v.clear();
+    for (const TrialOutcome& o : outcomes)
+      if (!walking_only || !o.fell) v.push_back(static_cast<double>(field(o)));
+    return metric_stats(v);
+  };
+  s.fitness_m = stats([](const TrialOutcome& o) { return o.fitness_m; }, false);
+  s.distance_m = stats([](const TrialOutcome& o) { return o.distance_m; }, false);
+  s.cmt = stats([](const TrialOutcome& o) { return o.cmt; }, false);
+  s.mean_speed_mps = stats([](const TrialOutcome& o) { return o.mean_speed_mps; }, false);
+  s.step_length_m = stats([](const TrialOutcome& o) { return o.step_length_m; }, false);
+  s.double_stance_pct = stats([](const TrialOutcome& o) { return o.double_stance_pct; }, false);
+  s.heel_strikes = stats([](const TrialOutcome& o) { return o.heel_strikes; }, false);
+  s.torque_cost_Nms = stats([](const TrialOutcome& o) { return o.torque_cost_Nms; }, false);
+  s.sim_time_s = stats([](const TrialOutcome& o) { return o.sim_time_s; }, false);
+  s.walking_cmt = stats([](const TrialOutcome& o) { return o.cmt; }, true);
+  s.walking_speed_mps = stats([](const TrialOutcome& o) { return o.mean_speed_mps; }, true);
+  s.walking_step_length_m = stats([](const TrialOutcome& o) { return o.step_length_m; }, true);
+  s.walking_double_stance_pct =
+      stats([](const TrialOutcome& o) { return o.double_stance_pct; }, true);
+  return s;
+}
+
+std::string trials_csv_header() {
+  CsvRow r;
+  for (const char* n : {"trial", "seed", "fitness_m", "fell", "end_reason", "cmt", "speed_mps",
+                        "step_length_m", "double_stance_pct", "heel_strikes", "torque_cost_Nms",
+                        "sim_time_s"})
+    r.add(n);
+  return r.take();
+}
+
+std::string trials_csv_row(int index, std::uint64_t seed, const TrialOutcome& o) {
+  CsvRow r;
+  r.add(index).add(std::to_string(seed)).add(o.fitness_m).add(o.fell ? 1 : 0);
+  r.add(enum_name(o.reason)).add(o.cmt).add(o.mean_speed_mps).add(o.step_length_m);
+  r.add(o.double_stance_pct).add(o.heel_strikes).add(o.torque_cost_Nms).add(o.sim_time_s);
+  return r.take();
+}
+
+}  // namespace lrwalk::trial

@@ -1,0 +1,290 @@
+#include "lrwalk/trial/trial.hpp"
+
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <stdexcept>
+
+#include "lrwalk/core/io.hpp"
+#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/terrain/presets.hpp"
+
+namespace lrwalk::trial {
+
+using namespace model2d;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The stall rule compares the hip x with its value one window earlier, sampled this many times
+// per window (a ring buffer on the stack: no allocation in the loop).
+constexpr int kStallSamples = 50;
+
+// 1-based line of a dotted key path in a document (0 when absent), for cross-field errors
+int line_of(const YamlDoc& doc, std::initializer_list<const char*> path) {
+  YAML::Node n = doc.root;
+  for (const char* k : path) {
+    if (!n.IsMap() || !n[k].IsDefined()) return 0;
+    n = n[k];
+  }
+  return detail::node_line(n);
+}
+
+// true when the knee of the leg whose hip joint is q index j is below the terrain
+bool knee_below_ground(const Model2d& model, const terrain::Profile& ground, const Vec9& q, int j) {
+  const double thigh = q[kTorso] + q[j];
+  const double l = model.params.thigh.length_m;
+  const double x = q[kX] + l * std::sin(thigh), y = q[kY] - l * std::cos(thigh);
+  return y < ground.height(x);
+}
+
+}  // namespace
+
+// ---- configuration ------------------------------------------------------------------------------
+
+TrialConfig load_trial_config(const std::string& path, const std::vector<std::string>& overrides) {
+  YamlDoc doc = path.empty() ? parse_yaml_text("{}", "<built-in trial defaults>")
+                             : load_yaml_file(path);
+  for (const auto& o : overrides) apply_override(doc, o);
+  TrialConfig c = read_config<TrialConfig>(doc);
+
+  // cross-field checks
+  for (const auto* lim : {&c.model.hip_limit, &c.model.knee_limit, &c.model.ankle_limit})
+    if (lim->min_rad > lim->max_rad)
+      throw InputError(doc.file, line_of(doc, {"model"}), "model.*_limit", "min <= max",
+                       std::to_string(lim->min_rad) + " > " + std::to_string(lim->max_rad));
+  if (c.time_cap_s / c.integrator.dt_s > 1e9)
+    throw InputError(doc.file, line_of(doc, {"time_cap"}), "time_cap",
+                     "at most 1e9 steps of integrator.dt", std::to_string(c.time_cap_s) + " s");
+  try {
+    (void)terrain::load_terrain_preset(c.terrain.preset);
+  } catch (const InputError& e) {
+    throw InputError(doc.file, line_of(doc, {"terrain", "preset"}), "terrain.preset",
+                     "a terrain preset name (e.g. paper2d, flat) or file", e.what());
+  }
+  return c;
+}
+
+// ---- accounting ---------------------------------------------------------------------------------
+
+void GaitAccounting::add_step(double t_s, double dt_s, bool left_contact, bool right_contact,
+                              double left_ankle_x_m, double right_ankle_x_m) {
+  const std::array<bool, 2> down{left_contact, right_contact};
+  const std::array<double, 2> ankle_x{left_ankle_x_m, right_ankle_x_m};
+  for (int leg = 0; leg < 2; ++leg) {
+    if (was_down_[leg] && !down[leg]) lift_t_s_[leg] = t_s;
+    // a touch-down after a real swing is a heel strike; a short hop is a bounce
+    if (!was_down_[leg] && down[leg] && t_s - lift_t_s_[leg] >= kMinAirborne_s) {
+      ++heel_strikes;
+      if (!started_) {
+        started_ = true;
+        first_strike_t_s = t_s;
+      }
+      if (last_strike_leg_ >= 0 && last_strike_leg_ != leg) {
+        step_length_sum_m += std::abs(ankle_x[leg] - last_strike_x_m_);
+        ++steps;
+      }
+      last_strike_leg_ = leg;
+      last_strike_x_m_ = ankle_x[leg];
+    }
+    was_down_[leg] = down[leg];
+  }
+  if (started_ && left_contact && right_contact) double_stance_s += dt_s;
+}
+
+double GaitAccounting::double_stance_pct(double t_end_s) const {
+  const double span = t_end_s - first_strike_t_s;
+  if (!started_ || !(span > 0.0)) return kNaN;
+  return 100.0 * double_stance_s / span;
+}
+
+double GaitAccounting::step_length_m() const {
+  return steps > 0 ? step_length_sum_m / steps : kNaN;
+}
+
+// ---- kinematics output --------------------------------------------------------------------------
+
+KinematicsCsvWriter::KinematicsCsvWriter(std::ostream& out, int every)
+    : KinematicsSink(every), out_(out) {
+  out_ << header();
+}
+
+std::string KinematicsCsvWriter::header() {
+  CsvRow r;
+  r.add("t");
+  for (const char* n : kCoordNames) r.add(std::string("q_") + n);
+  for (const char* n : kCoordNames) r.add(std::string("qd_") + n);
+  for (const char* n : kContactNames) r.add(n);
+  r.add("stance").add("double_stance");
+  for (const char* n : kJointNames) r.add(std::string("tau_") + n);
+  r.add("torque_cost").add("hip_x");
+  return r.take();
+}
+
+void KinematicsCsvWriter::record(const KinematicsSample& s) {
+  CsvRow r;
+  r.add(s.t_s);
+  for (int i = 0; i < kNumCoords; ++i) r.add(s.q[i]);
+  for (int i = 0; i < kNumCoords; ++i) r.add(s.qd[i]);
+  for (bool t : s.touching) r.add(t ? 1 : 0);
+  r.add(static_cast<int>(s.roles.stance)).add(s.roles.double_stance ? 1 : 0);
+  for (int j = 0; j < kNumJoints; ++j) r.add(s.torque_Nm[j]);
+  r.add(s.torque_cost_Nms).add(s.hip_x_m);
+  out_ << r.take();
+}
+
+// ---- the trial ----------------------------------------------------------------------------------
+
+TrialOutcome run_trial(const Model2d& model, const control::LinearReactiveController& controller,
+                       const terrain::Profile& ground, const TrialConfig& cfg,
+                       KinematicsSink* sink) {
+  const control::ChannelLayout& layout = controller.genotype().layout;
+  if (layout.num_inputs() != kNumInputs2d || layout.num_networks() != kNumNetworks2d)
+    throw std::invalid_argument("run_trial: the controller's layout is not the 2D layout (" +
+                                std::to_string(layout.num_inputs()) + " inputs, " +
+                                std::to_string(layout.num_networks()) + " networks)");
+  const IntegratorConfig& integrator = cfg.integrator;
+  const double dt = integrator.dt_s;
+  const FallConfig& fall = cfg.fall;
+  const double inv_dt = 1.0 / dt;
+  const long long max_steps = std::max(1LL, std::llround(cfg.time_cap_s / dt));
+  // steps to the next sink sample and the next stall sample (counters: no division in the loop)
+  const int sink_every = sink ? sink->every() : 1;
+  int to_sample = 0;
+
+  // the standing start; one committed evaluation registers the points already on the ground
+  const double x0 = cfg.start.hip_x_m;
+  State2d s = standing_state(model, x0, ground.height(x0));
+  DynamicsEval ev;
+  {
+    DynamicsOptions opt;
+    opt.joint_limits = cfg.joint_limits;
+    evaluate_dynamics(model, &ground, s.q, s.qd, Joint6::Zero(), s.contacts, true, opt, ev);
+  }
+
+  // stall rule: hip x sampled every stall_every steps into a ring of kStallSamples + 1
+  const bool stall_on = cfg.stall.window_s > 0.0;
+  const long long stall_every =
+      std::max(1LL, std::llround(cfg.stall.window_s / dt / kStallSamples));
+  std::array<double, kStallSamples + 1> stall_x{};
+  stall_x[0] = x0;
+  long long to_stall_sample = stall_every;
+  int stall_samples = 0;  // samples taken after the start
+  int stall_slot = 0;     // ring index of the newest sample
+
+  TrialAccounting acc;
+  GaitAccounting gait;
+  control::Leg stance = control::Leg::left;
+  std::array<double, kNumInputs2d> raw{};
+  std::array<double, kNumNetworks2d> tau_net{};
+  Vec9 q_before, qd_before;
+  EndReason reason = EndReason::none;
+  double end_x = x0, end_t = 0.0;
+
+  for (long long k = 0;; ++k) {
+    // roles from the contacts of the last step (at k = 0: of the initial state)
+    const FootContacts fc = foot_contacts(model, s.q, ev.contacts);
+    const control::Roles roles = control::assign_roles(
+        fc.left, fc.right, fc.left_ankle_x_m, fc.right_ankle_x_m, stance);
+    if (roles.flight) {  // Section 2.4: a flight phase is a fall
+      reason = EndReason::flight;
+      end_x = s.q[kX];
+      end_t = s.t_s;
+      break;
+    }
+    stance = roles.stance;
+
+    // sense -> control -> actuate
+    sense(s.q, s.qd, roles, raw);
+    controller.compute(s.t_s, raw, tau_net);
+    const Joint6 tau = joint_torques(tau_net, roles);
+
+    // step (ev then holds the contacts of the state at the start of the step)
+    q_before = s.q;
+    qd_before = s.qd;
+    const double t_before = s.t_s;
+    const double cost_before = acc.torque_cost_Nms;
+    const StepStatus status = step(model, &ground, s, tau, integrator, cfg.joint_limits, &ev);
+    if (status == StepStatus::diverged) {  // a result, not a crash: the last sane state counts
+      reason = EndReason::diverged;
+      end_x = q_before[kX];
+      end_t = t_before;
+      break;
+    }
+
+    // account: torque cost and positive work of the step's constant torques (Eq. 4, Section 3.3)
+    const Joint6 rate =
+        (s.q.segment<kNumJoints>(kHipL) - q_before.segment<kNumJoints>(kHipL)) * inv_dt;
+    acc.add_step(tau, rate, dt);
+    const bool left_down = ev.contacts[kHeelL].touching || ev.contacts[kToeL].touching;
+    const bool right_down = ev.contacts[kHeelR].touching || ev.contacts[kToeR].touching;
+    gait.add_step(t_before, dt, left_down, right_down, fc.left_ankle_x_m, fc.right_ankle_x_m);
+    if (sink && to_sample-- == 0) {
+      to_sample = sink_every - 1;
+      sink->record(KinematicsSample{t_before, q_before, qd_before,
+                                    {ev.contacts[kHeelL].touching, ev.contacts[kToeL].touching,
+                                     ev.contacts[kHeelR].touching, ev.contacts[kToeR].touching},
+                                    roles, tau, cost_before, q_before[kX]});
+    }
+
+    end_x = s.q[kX];
+    end_t = s.t_s;
+    // falls, in this order: hip low, torso angle, knee or hip in the ground
+    const double ground_under_hip = ground.height(s.q[kX]);
+    if (s.q[kY] - ground_under_hip < fall.min_hip_height_m) {
+      reason = EndReason::hip_low;
+      break;
+    }
+    if (std::abs(s.q[kTorso]) > fall.max_torso_angle_rad) {
+      reason = EndReason::torso_angle;
+      break;
+    }
+    if (fall.knee_contact &&
+        (s.q[kY] < ground_under_hip || knee_below_ground(model, ground, s.q, kHipL) ||
+         knee_below_ground(model, ground, s.q, kHipR))) {
+      reason = EndReason::body_contact;
+      break;
+    }
+    // normal ends: budget spent (Section 2.7.2), time cap, no progress
+    if (acc.torque_cost_Nms >= cfg.torque_budget_Nms) {
+      reason = EndReason::budget;
+      break;
+    }
+    if (k + 1 >= max_steps) {
+      reason = EndReason::time_cap;
+      break;
+    }
+    if (stall_on && --to_stall_sample == 0) {
+      // the ring holds the last kStallSamples + 1 samples: the oldest is one window back
+      to_stall_sample = stall_every;
+      stall_slot = stall_slot == kStallSamples ? 0 : stall_slot + 1;
+      stall_x[stall_slot] = s.q[kX];
+      const int oldest = stall_slot == kStallSamples ? 0 : stall_slot + 1;
+      if (++stall_samples >= kStallSamples &&
+          s.q[kX] - stall_x[oldest] < cfg.stall.min_progress_m) {
+        reason = EndReason::stalled;
+        break;
+      }
+    }
+  }
+
+  // the outcome and the paper's metrics
+  TrialOutcome out;
+  out.reason = reason;
+  out.fell = is_fall(reason);
+  out.distance_m = end_x - x0;
+  out.fitness_m = out.distance_m;
+  out.sim_time_s = end_t;
+  out.torque_cost_Nms = acc.torque_cost_Nms;
+  out.positive_work_J = acc.positive_work_J;
+  const double weight_N = model.total_mass_kg * model.params.gravity_mps2;
+  out.cmt = out.distance_m > 0.0 ? acc.positive_work_J / (weight_N * out.distance_m) : kNaN;
+  out.mean_speed_mps = end_t > 0.0 ? out.distance_m / end_t : kNaN;
+  out.heel_strikes = gait.heel_strikes;
+  out.step_length_m = gait.step_length_m();
+  out.double_stance_pct = gait.double_stance_pct(end_t);
+  return out;
+}
+
+}  // namespace lrwalk::trial
