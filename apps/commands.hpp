@@ -15,12 +15,14 @@ void register_simulate(CLI::App& app, Command& cmd);
 void register_terrain(CLI::App& app, Command& cmd);
 void register_eval(CLI::App& app, Command& cmd);
 void register_evolve(CLI::App& app, Command& cmd);
+void register_rsil(CLI::App& app, Command& cmd);
 
 inline void register_commands(CLI::App& app, Command& cmd) {
   register_simulate(app, cmd);
   register_terrain(app, cmd);
   register_eval(app, cmd);
   register_evolve(app, cmd);
+  register_rsil(app, cmd);
 }
 
 }  // namespace lrwalk::app

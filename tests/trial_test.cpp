@@ -274,7 +274,7 @@ TEST(TrialEnd, TorsoAngleBeyondTheLimitIsAFall) {
   // and physically: a constant upper-body torque of 400 N m against a torso PD of 300 N m/rad
   // throws the torso over
   Genotype g = pd_genotype({300, 1000, 1000, 1000, 2000, 2000}, {100, 100, 100, 100, 60, 60});
-  g.w_walk(kUpperBody, kBias) += 400.0;
+  g.w_walk(kUpperBody, kBias) += 400.0 / g.output_scale;  // weights are in output_scale N m
   o = run(g, flat_config(), terrain::Profile::flat(0.0));
   EXPECT_EQ(o.reason, EndReason::torso_angle);
   EXPECT_GT(o.sim_time_s, 0.05);
@@ -409,16 +409,17 @@ TEST(Controller, Eq6IsolatesTheTorsoFromTheInterLegNetwork) {
   Rng rng(StreamPurpose::test, {11});
   Genotype g = Genotype::zeros(L(), control::ConnectionMask::fil(L()), control::OutputMode::torque,
                                false);
-  for (int i = 0; i < kNumInputs2d; ++i) g.w_walk(kUpperBody, i) = rng.uniform(-50, 50);
+  for (int i = 0; i < kNumInputs2d; ++i) g.w_walk(kUpperBody, i) = rng.uniform(-1, 1);
   control::Roles roles;
   roles.stance = Leg::right;
   const auto raw = random_raw(rng, roles);
   double net1 = 0.0;
   for (int i = 0; i < kNumInputs2d; ++i)
-    net1 += g.w_walk(kUpperBody, i) * (g.normalisation.scale[i] * raw[i] + g.normalisation.shift[i]);
+    net1 += g.output_scale * g.w_walk(kUpperBody, i) *
+            (g.normalisation.scale[i] * raw[i] + g.normalisation.shift[i]);
   for (int variant = 0; variant < 20; ++variant) {
     for (int n = 1; n < kNumNetworks2d; ++n)
-      for (int i = 0; i < kNumInputs2d; ++i) g.w_walk(n, i) = rng.uniform(-100, 100);
+      for (int i = 0; i < kNumInputs2d; ++i) g.w_walk(n, i) = rng.uniform(-2, 2);
     const control::LinearReactiveController ctl(g);
     std::array<double, kNumNetworks2d> tau{};
     ctl.compute(0.0, raw, tau);

@@ -1,5 +1,6 @@
 #include "lrwalk/trial/trial.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <ostream>
@@ -37,6 +38,14 @@ bool knee_below_ground(const Model2d& model, const terrain::Profile& ground, con
   const double l = model.params.thigh.length_m;
   const double x = q[kX] + l * std::sin(thigh), y = q[kY] - l * std::cos(thigh);
   return y < ground.height(x);
+}
+
+// largest |slope| of the profile's segments (0 beyond its ends, where it is flat)
+double max_abs_slope(const terrain::Profile& ground) {
+  const std::vector<double>& h = ground.heights_m();
+  double m = 0.0;
+  for (std::size_t i = 1; i < h.size(); ++i) m = std::max(m, std::abs(h[i] - h[i - 1]));
+  return h.size() < 2 ? 0.0 : m / ground.dx_m();
 }
 
 }  // namespace
@@ -152,6 +161,11 @@ TrialOutcome run_trial(const Model2d& model, const control::LinearReactiveContro
   // steps to the next sink sample and the next stall sample (counters: no division in the loop)
   const int sink_every = sink ? sink->every() : 1;
   int to_sample = 0;
+  // a knee is at most a thigh length below and beside the hip, where the ground is at most
+  // slope * thigh length above the ground under the hip: a hip higher than this over the
+  // ground cannot have a knee in it, and the knees need not be computed
+  const double knee_check_below_m =
+      model.params.thigh.length_m * (1.0 + max_abs_slope(ground)) + 1e-9;
 
   // the standing start; one committed evaluation registers the points already on the ground
   const double x0 = cfg.start.hip_x_m;
@@ -231,8 +245,8 @@ TrialOutcome run_trial(const Model2d& model, const control::LinearReactiveContro
     end_x = s.q[kX];
     end_t = s.t_s;
     // falls, in this order: hip low, torso angle, knee or hip in the ground
-    const double ground_under_hip = ground.height(s.q[kX]);
-    if (s.q[kY] - ground_under_hip < fall.min_hip_height_m) {
+    const double hip_over_ground = s.q[kY] - ground.height(s.q[kX]);
+    if (hip_over_ground < fall.min_hip_height_m) {
       reason = EndReason::hip_low;
       break;
     }
@@ -240,8 +254,8 @@ TrialOutcome run_trial(const Model2d& model, const control::LinearReactiveContro
       reason = EndReason::torso_angle;
       break;
     }
-    if (fall.knee_contact &&
-        (s.q[kY] < ground_under_hip || knee_below_ground(model, ground, s.q, kHipL) ||
+    if (fall.knee_contact && hip_over_ground < knee_check_below_m &&
+        (hip_over_ground < 0.0 || knee_below_ground(model, ground, s.q, kHipL) ||
          knee_below_ground(model, ground, s.q, kHipR))) {
       reason = EndReason::body_contact;
       break;

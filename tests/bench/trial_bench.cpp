@@ -102,14 +102,16 @@ struct ControlledLoop {
     gait.add_step(t_before, cfg.dt_s, ev.contacts[kHeelL].touching || ev.contacts[kToeL].touching,
                   ev.contacts[kHeelR].touching || ev.contacts[kToeR].touching, fc.left_ankle_x_m,
                   fc.right_ankle_x_m);
-    const double h = ground.height(s.q[kX]);
-    bool down = s.q[kY] - h < fall.min_hip_height_m ||
-                std::abs(s.q[kTorso]) > fall.max_torso_angle_rad || s.q[kY] < h;
-    for (int j : {kHipL, kHipR}) {
-      const double a = s.q[kTorso] + s.q[j];
-      const double l = model.params.thigh.length_m;
-      down = down || s.q[kY] - l * std::cos(a) < ground.height(s.q[kX] + l * std::sin(a));
-    }
+    const double hip_over_ground = s.q[kY] - ground.height(s.q[kX]);
+    bool down = hip_over_ground < fall.min_hip_height_m ||
+                std::abs(s.q[kTorso]) > fall.max_torso_angle_rad || hip_over_ground < 0.0;
+    // knees only when the hip is low enough for one to reach the ground (flat: a thigh length)
+    const double l = model.params.thigh.length_m;
+    if (hip_over_ground < l)
+      for (int j : {kHipL, kHipR}) {
+        const double a = s.q[kTorso] + s.q[j];
+        down = down || s.q[kY] - l * std::cos(a) < ground.height(s.q[kX] + l * std::sin(a));
+      }
     benchmark::DoNotOptimize(s.q.data());
     benchmark::DoNotOptimize(acc);
     if (s.t_s > kResetAfter_s) s = start;

@@ -1,0 +1,20 @@
+# RSIL mask: connections that survived pruning in >= 0.80 of survival frequencies of docs/paper-results.yaml (lrwalk rsil-mask), plus local links
+model: 2d
+networks: [upper_body, inter_leg, stance_knee, swing_knee, stance_ankle, swing_ankle]
+mask:
+  phi_b:     [1, 0, 0, 0, 1, 0]
+  phi_t_st:  [0, 1, 0, 0, 0, 0]
+  phi_il:    [0, 1, 0, 0, 0, 0]
+  phi_k_st:  [0, 1, 1, 0, 1, 0]
+  phi_k_sw:  [0, 1, 0, 1, 0, 0]
+  phi_a_st:  [1, 1, 0, 0, 1, 0]
+  phi_a_sw:  [0, 0, 0, 0, 1, 1]
+  dphi_b:    [1, 0, 0, 0, 0, 0]
+  dphi_t_st: [0, 0, 0, 0, 1, 0]
+  dphi_il:   [0, 1, 0, 0, 1, 0]
+  dphi_k_st: [1, 0, 1, 0, 1, 0]
+  dphi_k_sw: [1, 0, 0, 1, 0, 0]
+  dphi_a_st: [1, 0, 0, 0, 1, 0]
+  dphi_a_sw: [0, 0, 0, 0, 1, 1]
+  DS:        [0, 0, 0, 0, 0, 0]
+  bias:      [1, 1, 1, 1, 1, 1]
