@@ -90,7 +90,8 @@ int run_eval(const EvalArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<trial::TrialOutcome> outcomes =
       trial::evaluate_on_terrains(genotype, cfg, a.seed, a.terrains, a.threads);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // outputs: every file is complete before it is renamed into place
   AtomicFile trials(a.out);

@@ -16,6 +16,7 @@ void register_terrain(CLI::App& app, Command& cmd);
 void register_eval(CLI::App& app, Command& cmd);
 void register_evolve(CLI::App& app, Command& cmd);
 void register_rsil(CLI::App& app, Command& cmd);
+void register_genotype(CLI::App& app, Command& cmd);
 
 inline void register_commands(CLI::App& app, Command& cmd) {
   register_simulate(app, cmd);
@@ -23,6 +24,7 @@ inline void register_commands(CLI::App& app, Command& cmd) {
   register_eval(app, cmd);
   register_evolve(app, cmd);
   register_rsil(app, cmd);
+  register_genotype(app, cmd);
 }
 
 }  // namespace lrwalk::app

@@ -44,7 +44,8 @@ Genotype pd_genotype(const std::vector<double>& kp, const std::vector<double>& k
   const Model2d model = make_model(Human2dParams{});
   Genotype g = Genotype::zeros(L(), control::ConnectionMask::lpd(L()), control::OutputMode::torque,
                                false);
-  g.w_walk = control::pd_equivalent_weights(L(), g.normalisation, kp, kd, standing_set_points(model), g.output_scale);
+  g.w_walk = control::pd_equivalent_weights(L(), g.normalisation, kp, kd,
+                                            standing_set_points(model), g.output_scale);
   return g;
 }
 Genotype standing_genotype() {
@@ -96,7 +97,7 @@ struct Recorder : KinematicsSink {
   }
 };
 
-// ---- roles (Section 2.4) --------------------------------------------------------------------------
+// ---- roles (Section 2.4) ------------------------------------------------------------------------
 
 TEST(Roles, SingleStanceIsTheFootOnTheGround) {
   for (Leg prev : {Leg::left, Leg::right}) {
@@ -201,7 +202,8 @@ TEST(TrialAccounting, TheTrialsCostIsTheSumOverItsSteps) {
     cost += s * c.integrator.dt_s;
   }
   EXPECT_TRUE(same_bits(cost, o.torque_cost_Nms)) << cost << " vs " << o.torque_cost_Nms;
-  EXPECT_EQ(rec.rows.size(), static_cast<std::size_t>(std::llround(o.sim_time_s / c.integrator.dt_s)));
+  EXPECT_EQ(rec.rows.size(),
+            static_cast<std::size_t>(std::llround(o.sim_time_s / c.integrator.dt_s)));
   const Model2d model = make_model(c.model);
   ASSERT_GT(o.distance_m, 0.0);
   EXPECT_DOUBLE_EQ(o.cmt, o.positive_work_J /
@@ -397,7 +399,8 @@ TEST(Controller, AnLpdGenotypeIsTheExplicitPdLaw) {
       pd[n] = -L().drive_sign[n] *
               (kp[n] * (raw[L().local_angle[n]] - set[n]) + kd[n] * raw[L().local_rate[n]]);
     // networks 2..6 are their PD laws; network 1 has network 2 subtracted (Eq. 6)
-    for (int n = 1; n < kNumNetworks2d; ++n) EXPECT_NEAR(tau[n], pd[n], 1e-9 * (1 + std::abs(pd[n]))) << n;
+    for (int n = 1; n < kNumNetworks2d; ++n)
+      EXPECT_NEAR(tau[n], pd[n], 1e-9 * (1 + std::abs(pd[n]))) << n;
     EXPECT_NEAR(tau[kUpperBody], pd[kUpperBody] - pd[kInterLeg], 1e-9 * (1 + std::abs(pd[0])));
   }
 }
@@ -503,7 +506,25 @@ TEST(TrialConfig, ShippedConfigsLoadAndDefaultsAreThePapers) {
 TEST(TrialConfig, BadInputIsALocatedError) {
   EXPECT_THROW(load_trial_config("", {"fall.min_hip_height=-1"}), InputError);
   EXPECT_THROW(load_trial_config("", {"torque_budget=0"}), InputError);
-  EXPECT_THROW(load_trial_config("", {"terrain.preset=no_such_terrain"}), InputError);
+  try {
+    load_trial_config("", {"terrain.preset=no_such_terrain"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "--set");
+    EXPECT_EQ(e.key(), "terrain.preset");
+  }
+  // a cross-field error found in a file names its line
+  const fs::path bad =
+      fs::temp_directory_path() / ("lrwalk_trial_cfg_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(bad) << "torque_budget: 1000\nterrain:\n  preset: nowhere\n";
+  try {
+    load_trial_config(bad.string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "terrain.preset");
+  }
+  fs::remove(bad);
   EXPECT_THROW(load_trial_config("", {"no_such_key=1"}), InputError);
   try {
     load_trial_config("", {"stall.window=-2"});

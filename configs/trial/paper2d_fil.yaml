@@ -1,9 +1,10 @@
-# Trials of the paper's 2D FIL, SIL and RSIL stages (Solomon, Locascio & Hartmann 2012, Sections 2.7.2-2.7.3):
-# rough terrain (Section 2.2), fitness = hip distance before a fall or before C_tau = 1000 N m s
-# of joint torque cost is spent.
+# Trials of the paper's 2D FIL, SIL and RSIL stages (Solomon, Locascio & Hartmann 2012,
+# Sections 2.7.2-2.7.3): rough terrain (Section 2.2), fitness = hip distance before a fall or
+# before C_tau = 1000 N m s of joint torque cost is spent.
 # Use: lrwalk eval GENOTYPE --config configs/trial/paper2d_fil.yaml --terrains 1000 --seed 1
-# Every key is optional; the values below are the built-in defaults (include/lrwalk/trial/trial.hpp)
-# except torque_budget (default 3000, the LPD value).
+# Every key is optional; the values below are the built-in defaults
+# (include/lrwalk/trial/trial.hpp, where each key's unit, range and reason are documented),
+# except torque_budget (default 3000 N m s, the LPD value).
 terrain:
   preset: paper2d        # terrain/paper2d.yaml, a new profile per trial from {seed, trial}
 torque_budget: 1000      # N m s, C_tau (Eq. 4)

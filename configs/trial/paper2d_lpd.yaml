@@ -2,7 +2,8 @@
 # rough terrain (Section 2.2), fitness = hip distance before a fall or before C_tau = 3000 N m s
 # of joint torque cost is spent (LPD walkers get three times the FIL budget).
 # Use: lrwalk eval GENOTYPE --config configs/trial/paper2d_lpd.yaml --terrains 1000 --seed 1
-# Every key is optional; the values below are the built-in defaults (include/lrwalk/trial/trial.hpp).
+# Every key is optional; the values below are the built-in defaults
+# (include/lrwalk/trial/trial.hpp, where each key's unit, range and reason are documented).
 terrain:
   preset: paper2d        # terrain/paper2d.yaml, a new profile per trial from {seed, trial}
 torque_budget: 3000      # N m s, C_tau (Eq. 4)

@@ -1,5 +1,6 @@
 #include "lrwalk/evolve/experiment.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -115,45 +116,51 @@ struct RunState {
   std::vector<long long> elite_generation;
   std::vector<double> previous_elite_fitness;  // of the previous stage (pruning reference)
   std::map<std::string, Genotype> winners;     // completed stages
+  std::map<std::string, double> winner_means;  // their tournament mean fitness (summary.yaml)
 };
 
-YAML::Node genotype_list(const std::vector<Genotype>& v) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  for (const auto& g : v) n.push_back(control::genotype_to_yaml(g));
-  return n;
-}
-
-YAML::Node number_list(const std::vector<double>& v) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  for (double x : v) n.push_back(fmt(x));
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  return n;
-}
-
+// The checkpoint as YAML: plain scalars, flow lists of numbers (shortest round-trip text) and
+// every genotype as a literal block holding its genotype file text, which parse_genotype reads
+// back bit-exactly. (Only the genotypes may be literal blocks: a literal block keeps a trailing
+// line break, so a key or number written that way would not read back as itself.)
 std::string checkpoint_text(const RunState& s, const std::string& config_hash) {
-  YAML::Node n;
-  n["lrwalk_checkpoint"] = kCheckpointVersion;
-  n["config_hash"] = config_hash;
-  n["stage"] = s.stage;
-  n["stage_generation"] = s.stage_generation;
-  n["generation"] = s.generation;
-  n["evaluations"] = s.evaluations;
-  n["generation_rows"] = s.generation_rows;
-  n["stage_started"] = s.stage_started;
-  n["elite_fitness"] = number_list(s.elite_fitness);
-  n["previous_elite_fitness"] = number_list(s.previous_elite_fitness);
-  YAML::Node eg(YAML::NodeType::Sequence);
-  for (auto g : s.elite_generation) eg.push_back(g);
-  eg.SetStyle(YAML::EmitterStyle::Flow);
-  n["elite_generation"] = eg;
-  n["elites"] = genotype_list(s.elites);
-  n["population"] = genotype_list(s.population);
-  YAML::Node w(YAML::NodeType::Map);
-  for (const auto& [name, g] : s.winners) w[name] = control::genotype_to_yaml(g);
-  n["winners"] = w;
   YAML::Emitter e;
-  e.SetStringFormat(YAML::Literal);
-  e << n;
+  const auto genotype = [&](const Genotype& g) { e << YAML::Literal << control::genotype_to_yaml(g); };
+  e << YAML::BeginMap;
+  e << YAML::Key << "lrwalk_checkpoint" << YAML::Value << kCheckpointVersion;
+  e << YAML::Key << "config_hash" << YAML::Value << config_hash;
+  e << YAML::Key << "stage" << YAML::Value << s.stage;
+  e << YAML::Key << "stage_generation" << YAML::Value << s.stage_generation;
+  e << YAML::Key << "generation" << YAML::Value << s.generation;
+  e << YAML::Key << "evaluations" << YAML::Value << s.evaluations;
+  e << YAML::Key << "generation_rows" << YAML::Value << s.generation_rows;
+  e << YAML::Key << "stage_started" << YAML::Value << s.stage_started;
+  for (const auto& [key, v] : {std::pair{"elite_fitness", &s.elite_fitness},
+                               std::pair{"previous_elite_fitness", &s.previous_elite_fitness}}) {
+    e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double x : *v) e << fmt(x);
+    e << YAML::EndSeq;
+  }
+  e << YAML::Key << "elite_generation" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (long long g : s.elite_generation) e << g;
+  e << YAML::EndSeq;
+  e << YAML::Key << "elites" << YAML::Value << YAML::BeginSeq;
+  for (const auto& g : s.elites) genotype(g);
+  e << YAML::EndSeq;
+  e << YAML::Key << "population" << YAML::Value << YAML::BeginSeq;
+  for (const auto& g : s.population) genotype(g);
+  e << YAML::EndSeq;
+  e << YAML::Key << "winners" << YAML::Value << YAML::BeginMap;
+  for (const auto& [name, g] : s.winners) {
+    e << YAML::Key << name << YAML::Value;
+    genotype(g);
+  }
+  e << YAML::EndMap;
+  e << YAML::Key << "winner_tournament_mean" << YAML::Value << YAML::BeginMap;
+  for (const auto& [name, m] : s.winner_means) e << YAML::Key << name << YAML::Value << fmt(m);
+  e << YAML::EndMap;
+  e << YAML::EndMap;
+  if (!e.good()) throw std::runtime_error("checkpoint: " + e.GetLastError());
   std::string body = std::string(e.c_str()) + "\n";
   return body + "checksum: " + hex(fnv1a(body)) + "\n";
 }
@@ -195,6 +202,10 @@ RunState parse_checkpoint(const std::string& path, const std::string& config_has
     for (auto it = n["winners"].begin(); it != n["winners"].end(); ++it)
       s.winners.emplace(it->first.as<std::string>(),
                         control::parse_genotype(it->second.as<std::string>(), path));
+    // absent in checkpoints written before it was recorded
+    if (const YAML::Node wm = n["winner_tournament_mean"]; wm.IsDefined())
+      for (auto it = wm.begin(); it != wm.end(); ++it)
+        s.winner_means.emplace(it->first.as<std::string>(), std::stod(it->second.as<std::string>()));
   } catch (const YAML::Exception& e) {
     throw InputError(path + ": corrupt checkpoint (" + e.msg + "); refusing to resume");
   }
@@ -222,6 +233,23 @@ void truncate_csv(const fs::path& p, long long n) {
   while (k < n && std::getline(in, line)) {
     text += line + "\n";
     ++k;
+  }
+  in.close();
+  write_file_atomic(p.string(), text);
+}
+
+// drops the rows of pruning.csv from generation `next` on (written after the checkpoint)
+void truncate_pruning_csv(const fs::path& p, long long next) {
+  std::ifstream in(p);
+  std::string text, line;
+  if (std::getline(in, line)) text += line + "\n";  // header
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    if (comma == std::string::npos) break;
+    long long g = 0;
+    const auto r = std::from_chars(line.data(), line.data() + comma, g);
+    if (r.ec != std::errc() || g >= next) break;
+    text += line + "\n";
   }
   in.close();
   write_file_atomic(p.string(), text);
@@ -362,7 +390,13 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
   RunState s;
   if (resume) {
     s = parse_checkpoint(ckpt.string(), config_hash);
+    if (s.stage >= static_cast<int>(cfg.stages.size())) {
+      say("run in " + run_dir + " is already complete; nothing to resume");
+      return true;
+    }
+    // rows written after the checkpoint are written again
     truncate_csv(gens_csv, s.generation_rows);
+    truncate_pruning_csv(prune_csv, s.generation);
     say("resuming at stage '" + cfg.stages[s.stage].name + "', generation " +
         std::to_string(s.stage_generation));
   } else {
@@ -382,6 +416,8 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
     StageResult r;
     r.name = cfg.stages[k].name;
     r.winner = s.winners.at(r.name);
+    if (const auto it = s.winner_means.find(r.name); it != s.winner_means.end())
+      r.winner_tournament_mean = it->second;
     results.push_back(std::move(r));
   }
   // final outcomes of finished stages, for summary.yaml
@@ -552,6 +588,7 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
     StageResult r = tournament(s.elites, s.elite_generation, st, s.stage, seed,
                                st.tournament.final_terrains, ev, dir);
     s.winners[st.name] = r.winner;
+    s.winner_means[st.name] = r.winner_tournament_mean;
     results.push_back(std::move(r));
     write_summary(dir, results, seed);
     s.stage_started = false;

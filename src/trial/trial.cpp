@@ -22,14 +22,24 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // per window (a ring buffer on the stack: no allocation in the loop).
 constexpr int kStallSamples = 50;
 
-// 1-based line of a dotted key path in a document (0 when absent), for cross-field errors
-int line_of(const YamlDoc& doc, std::initializer_list<const char*> path) {
+// A located error for a cross-field check on key (a dotted path): at its line in the file, or
+// on the command line when --set gave it.
+[[noreturn]] void fail(const YamlDoc& doc, const std::string& key, const std::string& expected,
+                       const std::string& actual) {
+  if (doc.overrides.count(key)) throw InputError("--set", 0, key, expected, actual);
   YAML::Node n = doc.root;
-  for (const char* k : path) {
-    if (!n.IsMap() || !n[k].IsDefined()) return 0;
+  std::size_t from = 0;
+  int line = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', from);
+    const std::string k = key.substr(from, dot == std::string::npos ? dot : dot - from);
+    if (!n.IsMap() || !n[k].IsDefined()) break;
     n = n[k];
+    line = detail::node_line(n);
+    if (dot == std::string::npos) break;
+    from = dot + 1;
   }
-  return detail::node_line(n);
+  throw InputError(doc.file, line, key, expected, actual);
 }
 
 // true when the knee of the leg whose hip joint is q index j is below the terrain
@@ -59,18 +69,21 @@ TrialConfig load_trial_config(const std::string& path, const std::vector<std::st
   TrialConfig c = read_config<TrialConfig>(doc);
 
   // cross-field checks
-  for (const auto* lim : {&c.model.hip_limit, &c.model.knee_limit, &c.model.ankle_limit})
+  const std::pair<const char*, const JointLimitParams*> limits[] = {
+      {"model.hip_limit", &c.model.hip_limit},
+      {"model.knee_limit", &c.model.knee_limit},
+      {"model.ankle_limit", &c.model.ankle_limit}};
+  for (const auto& [key, lim] : limits)
     if (lim->min_rad > lim->max_rad)
-      throw InputError(doc.file, line_of(doc, {"model"}), "model.*_limit", "min <= max",
-                       std::to_string(lim->min_rad) + " > " + std::to_string(lim->max_rad));
+      fail(doc, key, "min <= max",
+           std::to_string(lim->min_rad) + " > " + std::to_string(lim->max_rad));
   if (c.time_cap_s / c.integrator.dt_s > 1e9)
-    throw InputError(doc.file, line_of(doc, {"time_cap"}), "time_cap",
-                     "at most 1e9 steps of integrator.dt", std::to_string(c.time_cap_s) + " s");
+    fail(doc, "time_cap", "at most 1e9 steps of integrator.dt",
+         std::to_string(c.time_cap_s) + " s");
   try {
     (void)terrain::load_terrain_preset(c.terrain.preset);
   } catch (const InputError& e) {
-    throw InputError(doc.file, line_of(doc, {"terrain", "preset"}), "terrain.preset",
-                     "a terrain preset name (e.g. paper2d, flat) or file", e.what());
+    fail(doc, "terrain.preset", "a terrain preset name (e.g. paper2d, flat) or file", e.what());
   }
   return c;
 }

@@ -34,9 +34,9 @@ control::Genotype standing_lpd_genotype(const Model2d& model) {
   control::Genotype g = control::Genotype::zeros(l, control::ConnectionMask::lpd(l),
                                                  control::OutputMode::torque, false);
   const double lean = standing_lean_rad(model);
-  g.w_walk = control::pd_equivalent_weights(l, g.normalisation, {1000, 1000, 1000, 1000, 2000, 2000},
-                                            {100, 100, 100, 100, 60, 60},
-                                            {-lean, 0.0, 0.0, 0.0, lean, lean}, g.output_scale);
+  g.w_walk = control::pd_equivalent_weights(
+      l, g.normalisation, {1000, 1000, 1000, 1000, 2000, 2000}, {100, 100, 100, 100, 60, 60},
+      {-lean, 0.0, 0.0, 0.0, lean, lean}, g.output_scale);
   return g;
 }
 

@@ -16,10 +16,18 @@ struct Roles {
   Leg swing() const { return other(stance); }
 };
 
+/// In double stance the stance role moves to the other leg only when that leg's ankle trails the
+/// current stance ankle by more than this (m): with both feet side by side (the standing start,
+/// ankles level to a fraction of a millimetre) the roles would otherwise flip back and forth
+/// every step with numerical noise. 1 cm is far below any step length.
+inline constexpr double kRoleHysteresis_m = 0.01;
+
 /// Roles from the legs' contact flags and ankle positions along the direction of travel.
-/// When both feet touch with their ankles level (e.g. the standing start) the previous stance leg
-/// keeps its role; in flight the previous roles are kept (and flight is flagged).
+/// When both feet touch with their ankles level within the hysteresis (e.g. the standing start)
+/// the previous stance leg keeps its role; in flight the previous roles are kept (and flight is
+/// flagged).
 Roles assign_roles(bool left_contact, bool right_contact, double left_ankle_x_m,
-                   double right_ankle_x_m, Leg previous_stance);
+                   double right_ankle_x_m, Leg previous_stance,
+                   double hysteresis_m = kRoleHysteresis_m);
 
 }  // namespace lrwalk::control

@@ -41,7 +41,9 @@ struct TrialTerrainConfig {
 
 /// Ends a trial in which the walker stopped making progress (e.g. stands still, or shuffles on
 /// the spot): the hip advanced less than min_progress in x over the last `window` seconds.
-/// Not a fall: the trial ends with the distance covered so far.
+/// Not a fall: the trial ends with the distance covered so far. The hip x is sampled 50 times per
+/// window (the window is rounded to a whole number of integrator steps per sample) and the rule
+/// is checked at every sample from t = window on.
 struct StallConfig {
   double window_s = 5.0;         ///< s, >= 0; 0 disables the rule
   double min_progress_m = 0.05;  ///< m, >= 0
