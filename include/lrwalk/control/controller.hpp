@@ -11,6 +11,9 @@ namespace lrwalk::control {
 
 class LinearReactiveController {
  public:
+  /// Most sensor channels a layout may have (2D: 16, 3D: 28).
+  static constexpr int kMaxInputs = 32;
+
   explicit LinearReactiveController(const Genotype& genotype);
 
   /// Network outputs (role-ordered actuator torques, N m) at time t_s for raw sensor values in
