@@ -226,7 +226,11 @@ Genotype parse_genotype(const std::string& text, const std::string& name) {
   } else if (root["pd_gains"].IsDefined()) {
     r.fail(root["pd_gains"], "pd_gains", "no PD gains with output: torque", "pd_gains given");
   }
-  g.check();
+  try {
+    g.check();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(doc.file, 0, "", "a consistent genotype", e.what());
+  }
   return g;
 }
 

@@ -64,11 +64,7 @@ ExperimentConfig load_experiment_config(const std::string& path,
                        "the same population size in every stage",
                        std::to_string(st.strategy.population));
   }
-  try {
-    (void)terrain::load_terrain_preset(c.trial.terrain.preset);
-  } catch (const InputError& e) {
-    throw InputError(doc.file, line("trial"), "trial.terrain.preset", "a terrain preset", e.what());
-  }
+  trial::check_trial_config(c.trial, doc, "trial.");
   if (c.pd_population.kp_Nm_per_rad.size() != 6 || c.pd_population.kd_Nms_per_rad.size() != 6)
     throw InputError(doc.file, line("pd_population"), "pd_population.kp/kd", "6 values each",
                      "another count");

@@ -32,21 +32,25 @@ constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.38888888888741095749
                  kC3 = 2.48015872894767294178e-05, kC4 = -2.75573143513906633035e-07,
                  kC5 = 2.08757232129817482790e-09, kC6 = -1.13596475577881948265e-11;
 
-// sin(x + y) for |x + y| <= pi/4, y the tail of x
+// sin(x + y) for |x + y| <= pi/4, y the tail of x (no tail: y = 0, k_sin.c's iy = 0 branch)
+template <bool kTail>
 inline double sin_kernel(double x, double y) {
   const double z = x * x, w = z * z;
   const double r = kS2 + z * (kS3 + z * kS4) + z * w * (kS5 + z * kS6);
   const double v = z * x;
-  return x - ((z * (0.5 * y - v * r) - y) - v * kS1);
+  if constexpr (kTail) return x - ((z * (0.5 * y - v * r) - y) - v * kS1);
+  return x + v * (kS1 + z * r);
 }
 
-// cos(x + y) for |x + y| <= pi/4, y the tail of x
+// cos(x + y) for |x + y| <= pi/4, y the tail of x (no tail: y = 0)
+template <bool kTail>
 inline double cos_kernel(double x, double y) {
   const double z = x * x, w = z * z;
   const double r = z * (kC1 + z * (kC2 + z * kC3)) + w * w * (kC4 + z * (kC5 + z * kC6));
   const double hz = 0.5 * z;
   const double u = 1.0 - hz;
-  return u + (((1.0 - u) - hz) + (z * r - x * y));
+  if constexpr (kTail) return u + (((1.0 - u) - hz) + (z * r - x * y));
+  return u + (((1.0 - u) - hz) + z * r);
 }
 
 inline int biased_exponent(double x) {
@@ -56,7 +60,7 @@ inline int biased_exponent(double x) {
 SinCos sin_cos(double x) {
   constexpr double kPio4 = 7.85398163397448278999e-01;
   constexpr double kMaxReduced = 1.5e6;  // n pi/2 stays exact in the 33-bit pieces up to 2^20
-  if (std::abs(x) <= kPio4) return {sin_kernel(x, 0.0), cos_kernel(x, 0.0)};
+  if (std::abs(x) <= kPio4) return {sin_kernel<false>(x, 0.0), cos_kernel<false>(x, 0.0)};
   if (!(std::abs(x) < kMaxReduced)) return {std::sin(x), std::cos(x)};
   constexpr double kToInt = 0x1.8p52;  // adding and subtracting it rounds to an integer
   constexpr double kInvPio2 = 6.36619772367581382433e-01;
@@ -85,7 +89,7 @@ SinCos sin_cos(double x) {
     }
   }
   const double y1 = (r - y0) - w;
-  const double s = sin_kernel(y0, y1), c = cos_kernel(y0, y1);
+  const double s = sin_kernel<true>(y0, y1), c = cos_kernel<true>(y0, y1);
   switch (static_cast<int>(fn) & 3) {
     case 0: return {s, c};
     case 1: return {c, -s};
@@ -329,12 +333,12 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
   double s00 = -Cb.x * Cb.x * inv_Db, s10 = -Cb.x * Cb.y * inv_Db, s11 = -Cb.y * Cb.y * inv_Db;
   double rhs_x = -Cb.x * (Qb * inv_Db), rhs_y = -Cb.y * (Qb * inv_Db);
   Ldlt3 factor[2];
-  LegBlocks Y[2];  // L^-1 [C | Q] of each leg (the d entries are not used)
+  LegBlocks legs[2];  // the blocks, after the elimination L^-1 [C | Q] in place of [C | Q]
   for (int side = 0; side < 2; ++side) {
     const int l = 1 + 3 * side;  // thigh in angle[]
     const double wt = rate[l], ws = rate[l + 1], wf = rate[l + 2];
     const LegGeometry lg = leg_geometry(m, angle[l], angle[l + 1], angle[l + 2]);
-    LegBlocks leg = leg_mass_blocks(m, lg);
+    LegBlocks& leg = legs[side] = leg_mass_blocks(m, lg);
     // gravity -g S_x, convective terms (docs/MODEL2D.md) and joint torques
     const double wt2 = wt * wt, ws2 = ws * ws, wf2 = wf * wf;
     const double th = tau[3 * side], tk = tau[3 * side + 1], ta = tau[3 * side + 2];
@@ -391,7 +395,6 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
       rhs_x -= ux * leg.Q[i];
       rhs_y -= uy * leg.Q[i];
     }
-    Y[side] = leg;
   }
   s00 += hip.a00;
   s10 += hip.a10;
@@ -399,17 +402,18 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
   rhs_x += hip.Q.x;
   rhs_y += hip.Q.y;
 
-  // the 2x2 Schur complement is symmetric positive definite: LDL^T by hand
-  const double l10 = s10 / s00;
-  const double ay = (rhs_y - l10 * rhs_x) / (s11 - l10 * s10);
-  const double ax = (rhs_x - s10 * ay) / s00;
+  // the 2x2 Schur complement is symmetric positive definite (and well conditioned: about the
+  // total mass on its diagonal): Cramer's rule, one division
+  const double inv_det = 1.0 / (s00 * s11 - s10 * s10);
+  const double ax = (s11 * rhs_x - s10 * rhs_y) * inv_det;
+  const double ay = (s00 * rhs_y - s10 * rhs_x) * inv_det;
   double pdd[9];  // p'' = (x'', y'', link angular accelerations)
   pdd[0] = ax;
   pdd[1] = ay;
   pdd[2] = (Qb - Cb.x * ax - Cb.y * ay) * inv_Db;
   for (int side = 0; side < 2; ++side) {
     const Ldlt3& f = factor[side];
-    const LegBlocks& y = Y[side];
+    const LegBlocks& y = legs[side];
     double z[3];
     for (int i = 0; i < 3; ++i) z[i] = (y.Q[i] - y.cx[i] * ax - y.cy[i] * ay) * f.inv_d[i];
     back_substitute(f, z);

@@ -1,10 +1,20 @@
 #include "lrwalk/model2d/integrator.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace lrwalk::model2d {
 
 const char* check_state(const State2d& s) {
+  // the common case in one branch-free pass: each bound also fails for NaN and inf
+  bool sane = (std::abs(s.q[kX]) <= kMaxPosition_m) & (std::abs(s.q[kY]) <= kMaxPosition_m) &
+              (std::abs(s.qd[kX]) <= kMaxSpeed_mps) & (std::abs(s.qd[kY]) <= kMaxSpeed_mps);
+  for (int i = kTorso; i < kNumCoords; ++i) {
+    sane = sane & (std::abs(s.q[i]) <= std::numeric_limits<double>::max()) &
+           (std::abs(s.qd[i]) <= kMaxAngularSpeed_radps);
+  }
+  if (sane) return nullptr;
+  // otherwise name the first problem
   for (int i = 0; i < kNumCoords; ++i)
     if (!std::isfinite(s.q[i]) || !std::isfinite(s.qd[i])) return "non-finite state (NaN or inf)";
   if (std::abs(s.q[kX]) > kMaxPosition_m || std::abs(s.q[kY]) > kMaxPosition_m)
@@ -40,18 +50,21 @@ StepStatus step(const Model2d& model, const terrain::Profile* ground, State2d& s
       break;
     }
     case IntegratorMethod::rk4: {
-      // contact anchors are committed at the first stage and held for the others
-      DynamicsEval k2, k3, k4;
+      // contact anchors are committed at the first stage and held for the others; the inner
+      // stages share one scratch evaluation
+      DynamicsEval k;
       evaluate_dynamics(model, ground, s.q, s.qd, tau, s.contacts, true, opt, ev);
       const Vec9 q1 = s.q, v1 = s.qd, a1 = ev.qdd;
       const Vec9 q2 = q1 + 0.5 * dt * v1, v2 = v1 + 0.5 * dt * a1;
-      evaluate_dynamics(model, ground, q2, v2, tau, s.contacts, false, opt, k2);
-      const Vec9 q3 = q1 + 0.5 * dt * v2, v3 = v1 + 0.5 * dt * k2.qdd;
-      evaluate_dynamics(model, ground, q3, v3, tau, s.contacts, false, opt, k3);
-      const Vec9 q4 = q1 + dt * v3, v4 = v1 + dt * k3.qdd;
-      evaluate_dynamics(model, ground, q4, v4, tau, s.contacts, false, opt, k4);
+      evaluate_dynamics(model, ground, q2, v2, tau, s.contacts, false, opt, k);
+      const Vec9 a2 = k.qdd;
+      const Vec9 q3 = q1 + 0.5 * dt * v2, v3 = v1 + 0.5 * dt * a2;
+      evaluate_dynamics(model, ground, q3, v3, tau, s.contacts, false, opt, k);
+      const Vec9 a3 = k.qdd;
+      const Vec9 q4 = q1 + dt * v3, v4 = v1 + dt * a3;
+      evaluate_dynamics(model, ground, q4, v4, tau, s.contacts, false, opt, k);
       s.q = q1 + dt / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
-      s.qd = v1 + dt / 6.0 * (a1 + 2.0 * k2.qdd + 2.0 * k3.qdd + k4.qdd);
+      s.qd = v1 + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + k.qdd);
       break;
     }
   }

@@ -37,7 +37,8 @@ SimulationConfig load_simulation_config(const std::string& path,
   SimulationConfig cfg;
   // a model parameter file is read first; the config's own model.params then override it
   const YAML::Node model = doc.root["model"];
-  if (model.IsMap() && model["file"].IsDefined() && model["file"].IsScalar()) {
+  if (model.IsMap() && model["file"].IsDefined() && model["file"].IsScalar() &&
+      !model["file"].Scalar().empty()) {
     std::filesystem::path f = model["file"].Scalar();
     if (f.is_relative()) {
       const auto beside = std::filesystem::path(path).parent_path() / f;
@@ -61,12 +62,9 @@ SimulationConfig load_simulation_config(const std::string& path,
   if (is.pose && cfg.terrain.kind == "none")
     throw InputError(doc.file, line_of(doc, {"terrain", "kind"}), "terrain.kind",
                      "a ground for 'pose: standing' (flat or a preset)", "'none'");
-  for (const auto* lim : {&cfg.model.params.hip_limit, &cfg.model.params.knee_limit,
-                          &cfg.model.params.ankle_limit})
-    if (lim->min_rad > lim->max_rad)
-      throw InputError(doc.file, line_of(doc, {"model", "params"}), "model.params.*_limit",
-                       "min <= max", std::to_string(lim->min_rad) + " > " +
-                                         std::to_string(lim->max_rad));
+  if (const char* lim = inverted_joint_limit(cfg.model.params))
+    throw InputError(doc.file, line_of(doc, {"model", "params", lim}),
+                     std::string("model.params.") + lim, "min <= max", "min > max");
   if (cfg.duration_s / cfg.integrator.dt_s > 1e9)
     throw InputError(doc.file, line_of(doc, {"duration"}), "duration",
                      "at most 1e9 steps of integrator.dt", std::to_string(cfg.duration_s) + " s");

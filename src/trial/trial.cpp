@@ -62,29 +62,26 @@ double max_abs_slope(const terrain::Profile& ground) {
 
 // ---- configuration ------------------------------------------------------------------------------
 
+void check_trial_config(const TrialConfig& c, const YamlDoc& doc, const std::string& prefix) {
+  if (const char* lim = model2d::inverted_joint_limit(c.model))
+    fail(doc, prefix + "model." + lim, "min <= max", "min > max");
+  if (c.time_cap_s / c.integrator.dt_s > 1e9)
+    fail(doc, prefix + "time_cap", "at most 1e9 steps of integrator.dt",
+         std::to_string(c.time_cap_s) + " s");
+  try {
+    (void)terrain::load_terrain_preset(c.terrain.preset);
+  } catch (const InputError& e) {
+    fail(doc, prefix + "terrain.preset", "a terrain preset name (e.g. paper2d, flat) or file",
+         e.what());
+  }
+}
+
 TrialConfig load_trial_config(const std::string& path, const std::vector<std::string>& overrides) {
   YamlDoc doc = path.empty() ? parse_yaml_text("{}", "<built-in trial defaults>")
                              : load_yaml_file(path);
   for (const auto& o : overrides) apply_override(doc, o);
   TrialConfig c = read_config<TrialConfig>(doc);
-
-  // cross-field checks
-  const std::pair<const char*, const JointLimitParams*> limits[] = {
-      {"model.hip_limit", &c.model.hip_limit},
-      {"model.knee_limit", &c.model.knee_limit},
-      {"model.ankle_limit", &c.model.ankle_limit}};
-  for (const auto& [key, lim] : limits)
-    if (lim->min_rad > lim->max_rad)
-      fail(doc, key, "min <= max",
-           std::to_string(lim->min_rad) + " > " + std::to_string(lim->max_rad));
-  if (c.time_cap_s / c.integrator.dt_s > 1e9)
-    fail(doc, "time_cap", "at most 1e9 steps of integrator.dt",
-         std::to_string(c.time_cap_s) + " s");
-  try {
-    (void)terrain::load_terrain_preset(c.terrain.preset);
-  } catch (const InputError& e) {
-    fail(doc, "terrain.preset", "a terrain preset name (e.g. paper2d, flat) or file", e.what());
-  }
+  check_trial_config(c, doc, "");
   return c;
 }
 

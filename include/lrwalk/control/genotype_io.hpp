@@ -3,6 +3,7 @@
 //   lrwalk_genotype: 1
 //   model: 2d                      # the channel layout (inputs, networks) of this model
 //   mask: lpd                      # lpd | fil | mask file (configs/masks/*.yaml) | custom
+//   output_scale: 100              # N m (torque) or rad (angle) per unit of network output
 //   output: torque                 # torque | angle
 //   gait_initiation: true
 //   t_init: 1.2                    # s, in [0, 2]
@@ -11,7 +12,9 @@
 //   walk: {upper_body: {phi_b: 600.0, dphi_b: 45.0, bias: 12.0}, ...}   # W_walk, connected only
 //   init: {...}                    # W_init, same shape (when gait_initiation)
 //   pd_gains: {upper_body: {kp: 300, kd: 15}, ...}           # angle output only
-//   connections: {upper_body: [phi_b, dphi_b, bias, phi_il], ...}   # mask: custom only
+//
+// The inputs listed under `walk` are the connections: the file defines its own mask, and a mask
+// name other than `custom` must match it.
 #pragma once
 
 #include <string>

@@ -115,4 +115,13 @@ struct Human2dParams {
   }
 };
 
+/// The key ("hip_limit", "knee_limit", "ankle_limit") of the first joint limit with min > max,
+/// or nullptr when all are consistent.
+inline const char* inverted_joint_limit(const Human2dParams& p) {
+  if (p.hip_limit.min_rad > p.hip_limit.max_rad) return "hip_limit";
+  if (p.knee_limit.min_rad > p.knee_limit.max_rad) return "knee_limit";
+  if (p.ankle_limit.min_rad > p.ankle_limit.max_rad) return "ankle_limit";
+  return nullptr;
+}
+
 }  // namespace lrwalk::model2d

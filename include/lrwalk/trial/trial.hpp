@@ -118,6 +118,11 @@ struct TrialConfig {
 TrialConfig load_trial_config(const std::string& path,
                               const std::vector<std::string>& overrides = {});
 
+/// The cross-field checks of a trial config read from doc, whose keys sit under key_prefix
+/// (e.g. "trial." in an experiment config). Throws InputError.
+void check_trial_config(const TrialConfig& config, const YamlDoc& doc,
+                        const std::string& key_prefix);
+
 // ---- outcome ------------------------------------------------------------------------------------
 
 /// Why a trial ended. The first six are falls; budget, time_cap and stalled are normal ends.
