@@ -193,7 +193,7 @@ TEST(Operators, OperatorFrequenciesAre25_25_50Percent) {
 TEST(Operators, DiscreteCrossoverTakesEachGeneWholeFromEitherParentWithHalfProbability) {
   const Genotype a = marked(0), b = marked(1);  // weights 1 and 2
   const int trials = 2000;
-  long long weights = 0, weights_from_b = 0, t_from_b = 0, alpha_from_b = 0;
+  double weights = 0, weights_from_b = 0, t_from_b = 0, alpha_from_b = 0;
   for (int r = 0; r < trials; ++r) {
     Rng rng(StreamPurpose::test, {7, static_cast<std::uint64_t>(r)});
     const Genotype c = crossover(a, b, rng);
@@ -218,9 +218,9 @@ TEST(Operators, DiscreteCrossoverTakesEachGeneWholeFromEitherParentWithHalfProba
     }
   }
   const auto tol = [](double n) { return 4.0 * std::sqrt(0.25 / n); };
-  EXPECT_NEAR(static_cast<double>(weights_from_b) / weights, 0.5, tol(weights));
-  EXPECT_NEAR(static_cast<double>(t_from_b) / trials, 0.5, tol(trials));
-  EXPECT_NEAR(static_cast<double>(alpha_from_b) / (6.0 * trials), 0.5, tol(6.0 * trials));
+  EXPECT_NEAR(weights_from_b / weights, 0.5, tol(weights));
+  EXPECT_NEAR(t_from_b / trials, 0.5, tol(trials));
+  EXPECT_NEAR(alpha_from_b / (6.0 * trials), 0.5, tol(6.0 * trials));
 }
 
 TEST(Operators, CrossoverCarriesEachConnectionWithItsWeights) {
@@ -231,7 +231,7 @@ TEST(Operators, CrossoverCarriesEachConnectionWithItsWeights) {
   for (int n = 0; n < kNets; ++n)
     for (int i = 0; i < kInputs; ++i)
       if (lpd.mask(n, i)) lpd.w_walk(n, i) = 2.0, lpd.w_init(n, i) = -2.0;
-  long long kept = 0, nonlocal = 0;
+  double kept = 0, nonlocal = 0;
   for (int r = 0; r < 500; ++r) {
     Rng rng(StreamPurpose::test, {8, static_cast<std::uint64_t>(r)});
     const Genotype c = crossover(fil, lpd, rng);
@@ -252,9 +252,11 @@ TEST(Operators, CrossoverCarriesEachConnectionWithItsWeights) {
         }
         nonlocal += !L().is_local(n, i);
       }
-    if (!(c.mask == fil.mask)) EXPECT_EQ(c.mask_name, "custom");
+    if (!(c.mask == fil.mask)) {
+      EXPECT_EQ(c.mask_name, "custom");
+    }
   }
-  EXPECT_NEAR(static_cast<double>(kept) / nonlocal, 0.5, 4.0 * std::sqrt(0.25 / nonlocal));
+  EXPECT_NEAR(kept / nonlocal, 0.5, 4.0 * std::sqrt(0.25 / nonlocal));
 }
 
 // An LPD genotype with known learning rates and all connected weights 0.3.
@@ -529,7 +531,9 @@ TEST(PdPopulation, FollowsItsConfigAndIsDeterministic) {
   for (int k = 0; k < 40; ++k) {
     EXPECT_EQ(text(pop[k]), text(again[k]));
     EXPECT_NE(text(pop[k]), text(other[k]));
-    if (k < 5) EXPECT_EQ(text(pop[k]), text(fewer[k])) << "member k has its own stream";
+    if (k < 5) {
+      EXPECT_EQ(text(pop[k]), text(fewer[k])) << "member k has its own stream";
+    }
   }
   cfg.kp_Nm_per_rad.pop_back();
   EXPECT_THROW(pd_lpd_population(L(), cfg, 3, 1), std::invalid_argument);
@@ -671,13 +675,13 @@ TEST(Pruning, StopRuleOnHandMadeSequences) {
   EXPECT_FALSE(pruning_should_stop({9.0, 9.0}, reference, 0.9));  // strictly below
   EXPECT_TRUE(pruning_should_stop({100, 1, 1}, reference, 0.9));   // median, not mean
   EXPECT_FALSE(pruning_should_stop({0, 0, 20, 20, 9.5}, reference, 0.9));
-  EXPECT_FALSE(pruning_should_stop({8.5}, {10, 10, 1000, 1, 1}, 0.9));  // reference median 10? no: 10
+  EXPECT_FALSE(pruning_should_stop({5}, {1, 1, 1000}, 0.9));  // the reference's median too
   EXPECT_TRUE(pruning_should_stop({9.5}, reference, 1.0));
 }
 
 // ---- the staged pipeline end to end -------------------------------------------------------------
 
-// lpd 3 generations, fil 3, prune at most 3 (from run generation 6: an even generation, so with
+// lpd 3 generations, fil 3, prune at most 4 (from run generation 6: an even generation, so with
 // checkpoint_every 2 its rows are written before any checkpoint), post 2.
 constexpr const char* kTinyConfig = R"(# evolve_test: a tiny LPD -> FIL -> prune -> post pipeline
 seed: 3
@@ -703,7 +707,7 @@ stages:
     tournament: {elites: 3, terrains: 2, final_terrains: 5}
   - name: prune
     init: carry
-    generations: 3
+    generations: 4
     torque_budget: 1000
     strategy: {population: 12, sigma: 0.005}
     prune: {every: 1, recent: 2, reference: 2}
@@ -717,9 +721,12 @@ stages:
 )";
 constexpr std::uint64_t kSeed = 3;
 
+fs::path scratch_path() {
+  return fs::temp_directory_path() / ("lrwalk_evolve_test_" + std::to_string(::getpid()));
+}
 const fs::path& scratch() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("lrwalk_evolve_test_" + std::to_string(::getpid()));
+    const fs::path d = scratch_path();
     fs::remove_all(d);
     fs::create_directories(d);
     std::ofstream(d / "tiny.yaml") << kTinyConfig;
@@ -727,6 +734,15 @@ const fs::path& scratch() {
   }();
   return dir;
 }
+// the run directories are removed at the end unless a test failed (then they are kept to look at)
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (!::testing::UnitTest::GetInstance()->Failed()) fs::remove_all(scratch_path());
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kScratchCleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = scratch() / name;
   fs::remove_all(d);
@@ -785,7 +801,9 @@ void expect_same_outputs(const fs::path& expected, const fs::path& actual) {
   for (const auto& [k, v] : b) nb.push_back(k);
   EXPECT_EQ(na, nb) << "the same files in " << expected << " and " << actual;
   for (const auto& [k, v] : a)
-    if (b.count(k)) EXPECT_EQ(v, b.at(k)) << k << " differs between " << expected << " and " << actual;
+    if (b.count(k)) {
+      EXPECT_EQ(v, b.at(k)) << k << " differs between " << expected << " and " << actual;
+    }
 }
 
 // Runs (or resumes) the tiny experiment; stop_when sets the stop flag after a generation,
@@ -854,23 +872,33 @@ TEST(EvolveRun, FollowsTheStagedPipeline) {
     EXPECT_EQ(std::stoi(r[c_sg]), rows[r[c_stage]]++);
     if (order.empty() || order.back() != r[c_stage]) order.push_back(r[c_stage]);
     const double mc = std::stod(r[c_mc]);
-    if (r[c_stage] == "lpd") EXPECT_EQ(mc, 18);
-    if (r[c_stage] == "fil") EXPECT_EQ(mc, 96);
-    if (r[c_stage] == "prune") EXPECT_LT(mc, 96);  // one link off each member but the elite
+    if (r[c_stage] == "lpd") {
+      EXPECT_EQ(mc, 18);
+    }
+    if (r[c_stage] == "fil") {
+      EXPECT_EQ(mc, 96);
+    }
+    if (r[c_stage] == "prune") {
+      EXPECT_LT(mc, 96);  // one link off each member but the elite
+    }
   }
   EXPECT_EQ(order, (std::vector<std::string>{"lpd", "fil", "prune", "post"}));
   EXPECT_EQ(rows["lpd"], 3);
   EXPECT_EQ(rows["fil"], 3);
   EXPECT_GE(rows["prune"], 2);
-  EXPECT_LE(rows["prune"], 3);
+  EXPECT_LE(rows["prune"], 4);
   EXPECT_EQ(rows["post"], 2);
   EXPECT_EQ(csv(dir / "pruning.csv").rows.size(), static_cast<std::size_t>(rows["prune"]));
   for (const char* st : {"lpd", "fil", "prune", "post"}) {
     EXPECT_EQ(csv(dir / (std::string("final_") + st + ".csv")).rows.size(), 5u) << st;
     const Genotype w = control::load_genotype((dir / (std::string("best_") + st + ".yaml")).string());
     EXPECT_TRUE(w.mask.has_all_local(L()));
-    if (std::string(st) == "lpd") EXPECT_TRUE(w.mask == ConnectionMask::lpd(L()));
-    if (std::string(st) == "fil") EXPECT_TRUE(w.mask == ConnectionMask::fil(L()));
+    if (std::string(st) == "lpd") {
+      EXPECT_TRUE(w.mask == ConnectionMask::lpd(L()));
+    }
+    if (std::string(st) == "fil") {
+      EXPECT_TRUE(w.mask == ConnectionMask::fil(L()));
+    }
   }
   const YAML::Node summary = YAML::LoadFile((dir / "summary.yaml").string());
   EXPECT_EQ(summary["stages"].size(), 4u);
@@ -1102,9 +1130,14 @@ TEST(EvolveRun, EveryGenerationIsMadeByThePapersOperators) {
   const ExperimentConfig cfg = tiny_config();
   const fs::path dir = fresh_dir("wiring");
   RecordingEvaluator ev;
-  // elites 10 m until the FIL stage ends, then falling: the pruning stop rule must fire after the
-  // second pruning generation (median(9.5, 8) < 0.9 * median(10, 10))
-  ev.base = [](long long g) { return g <= 5 ? 10.0 : g == 6 ? 9.5 : 8.0; };
+  // elite fitness by run generation. The reference is the median of the last 2 FIL elites,
+  // median(20, 10) = 15 (the last 3 would give 20); the median of the 2 most recent pruning elites
+  // is 14 >= 0.9 * 15 after pruning generation 1, and 12 < 13.5 after generation 2: pruning stops
+  // there, one generation before its maximum of 4
+  ev.base = [](long long g) {
+    const double f[] = {10, 10, 10, 30, 20, 10, 16, 12};
+    return g < 8 ? f[g] : 12.0;
+  };
   std::vector<std::string> messages;
   Progress p;
   p.message = [&](const std::string& m) { messages.push_back(m); };
@@ -1120,7 +1153,7 @@ TEST(EvolveRun, EveryGenerationIsMadeByThePapersOperators) {
     stage_of.push_back(s);
     stage_gen.push_back(std::stoi(r[g.col("stage_generation")]));
   }
-  EXPECT_EQ(stage_of, (std::vector<int>{0, 0, 0, 1, 1, 1, 2, 2, 3, 3})) << "pruning stops early";
+  EXPECT_EQ(stage_of, (std::vector<int>{0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3})) << "pruning stops early";
   EXPECT_TRUE(std::any_of(messages.begin(), messages.end(),
                           [](const std::string& m) { return m.find("pruning stopped") != std::string::npos; }));
 
@@ -1180,8 +1213,11 @@ TEST(EvolveRun, EveryGenerationIsMadeByThePapersOperators) {
     }
     for (int i = 0; i < 12; ++i)
       EXPECT_EQ(text(gens[k]->genotypes[i]), text(expected[i])) << "generation " << k << " member " << i;
-    if (st.prune) EXPECT_EQ(text(gens[k]->genotypes[0]), text(gens[k - 1]->genotypes[
-        static_cast<std::size_t>(rank_by_fitness(gens[k - 1]->fitness)[0])])) << "the elite is never pruned";
+    if (st.prune) {
+      const auto elite = static_cast<std::size_t>(rank_by_fitness(gens[k - 1]->fitness)[0]);
+      EXPECT_EQ(text(gens[k]->genotypes[0]), text(gens[k - 1]->genotypes[elite]))
+          << "the elite is never pruned";
+    }
   }
 
   // tournaments: the distinct elites of the stage's last generations, all on the same new terrains;
@@ -1280,7 +1316,7 @@ TEST(EvolveCli, ABadConfigKeyIsExitCode2WithFileAndLine) {
   EXPECT_NE(r.output.find("sigmaa"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "checkpoint.yaml"));
   // and through --set
-  const auto s = lrwalk_cli("evolve " + tiny_path() + " --set stages[1].strategy.sigmaa=1 --out " + dir.string());
+  const auto s = lrwalk_cli("evolve " + tiny_path() + " --set 'stages[1].strategy.sigmaa=1' --out " + dir.string());
   EXPECT_EQ(s.exit_code, 2) << s.output;
 }
 
