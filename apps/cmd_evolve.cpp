@@ -126,6 +126,16 @@ int run_evolve(const EvolveArgs& a) {
     if (fs::exists(dir / "checkpoint.yaml") && !a.force)
       throw InputError(dir.string() + ": a run is already there; continue it with `lrwalk evolve "
                        "--resume " + dir.string() + "` or start over with --force");
+    if (a.force && fs::exists(dir))
+      // start over: remove what an earlier run left (only lrwalk's own files)
+      for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string n = e.path().filename().string();
+        const bool ours = n == "config.yaml" || n == "generations.csv" || n == "pruning.csv" ||
+                          n == "summary.yaml" || n.rfind("checkpoint.yaml", 0) == 0 ||
+                          n.rfind("best_", 0) == 0 || n.rfind("tournament_", 0) == 0 ||
+                          n.rfind("final_", 0) == 0;
+        if (ours && e.is_regular_file()) fs::remove(e.path());
+      }
     const int rc = run_dir_experiment(cfg, seed, dir, a.threads, false);
     if (rc) return rc;
   }

@@ -468,7 +468,8 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
       save();
     }
     say("stage '" + st.name + "' (" + std::to_string(st.generations) + " generations" +
-        (st.prune ? " at most, pruning" : "") + ", mask " + st.mask + ", C_tau " +
+        (st.prune ? " at most, pruning" : "") +
+        (st.init == StageInit::carry ? ", masks carried over" : ", mask " + st.mask) + ", C_tau " +
         fmt(st.torque_budget_Nms) + " N m s)");
 
     bool stage_over = s.stage_generation >= st.generations;

@@ -280,15 +280,17 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
                        const DynamicsOptions& opt, DynamicsEval& out) {
   const double g = m.params.gravity_mps2;
 
-  // joint torques: actuators plus soft limits
+  // joint torques: actuators plus soft limits, joint by joint as joint_limit_torques() does
+  // (each limit torque comes back in a register rather than in a Joint6 reloaded as packets)
+  const JointLimitParams* const limit_of[3] = {&m.params.hip_limit, &m.params.knee_limit,
+                                               &m.params.ankle_limit};
   double tau[kNumJoints];
-  if (opt.joint_limits) {
-    const Joint6 limit = joint_limit_torques(m.params, q, qd);
-    out.limit_torque_Nm = limit;
-    for (int i = 0; i < kNumJoints; ++i) tau[i] = actuator_torque[i] + limit[i];
-  } else {
-    out.limit_torque_Nm.setZero();
-    for (int i = 0; i < kNumJoints; ++i) tau[i] = actuator_torque[i];
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double limit = opt.joint_limits
+                             ? joint_limit_torque(*limit_of[i % 3], q[kHipL + i], qd[kHipL + i])
+                             : 0.0;
+    out.limit_torque_Nm[i] = limit;
+    tau[i] = actuator_torque[i] + limit;
   }
 
   // absolute link angles and rates p = B q (absolute_from_relative): torso, then per leg thigh,

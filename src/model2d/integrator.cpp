@@ -1,19 +1,18 @@
 #include "lrwalk/model2d/integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace lrwalk::model2d {
 
 const char* check_state(const State2d& s) {
-  // the common case in one branch-free pass: each bound also fails for NaN and inf
-  bool sane = (std::abs(s.q[kX]) <= kMaxPosition_m) & (std::abs(s.q[kY]) <= kMaxPosition_m) &
-              (std::abs(s.qd[kX]) <= kMaxSpeed_mps) & (std::abs(s.qd[kY]) <= kMaxSpeed_mps);
-  for (int i = kTorso; i < kNumCoords; ++i) {
-    sane = sane & (std::abs(s.q[i]) <= std::numeric_limits<double>::max()) &
-           (std::abs(s.qd[i]) <= kMaxAngularSpeed_radps);
-  }
-  if (sane) return nullptr;
+  // the common case in one cheap pass: x * 0 is 0 for a finite x and NaN otherwise, so the sum
+  // is 0 exactly when all 18 numbers are finite, and the bounds are then plain maxima
+  const double non_finite = (s.q.array() * 0.0).sum() + (s.qd.array() * 0.0).sum();
+  if (non_finite == 0.0 && std::max(std::abs(s.q[kX]), std::abs(s.q[kY])) <= kMaxPosition_m &&
+      std::max(std::abs(s.qd[kX]), std::abs(s.qd[kY])) <= kMaxSpeed_mps &&
+      s.qd.tail<kNumCoords - kTorso>().cwiseAbs().maxCoeff() <= kMaxAngularSpeed_radps)
+    return nullptr;
   // otherwise name the first problem
   for (int i = 0; i < kNumCoords; ++i)
     if (!std::isfinite(s.q[i]) || !std::isfinite(s.qd[i])) return "non-finite state (NaN or inf)";
