@@ -48,3 +48,14 @@ if [ -f "$req" ]; then
     echo "$want" > "$stamp"
   fi
 fi
+
+# Headless Chromium for the gait viewer's browser test (tests/python/test_viewer.py, which skips
+# without it). Optional: a failed install leaves a warning, not a failed setup.
+if ! dpkg-query -W -f='${Status}' chromium 2>/dev/null | grep -q "install ok installed"; then
+  echo "setup: installing chromium (browser test of the gait viewer)" >&2
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  { $sudo apt-get update -qq && $sudo apt-get install -y -qq --no-install-recommends chromium >/dev/null; } ||
+    echo "setup: could not install chromium; the viewer's browser test will be skipped" >&2
+fi

@@ -6,3 +6,15 @@ build=${LRWALK_BUILD_DIR:-$here/build}
 "$here/scripts/build.sh"
 cd "$build"
 ctest --output-on-failure -j "$(nproc)" --timeout 600
+
+# Python analysis tests (scripts/lrwalk_analysis, tests/python) in the project's .venv, which
+# setup.sh makes from scripts/requirements.txt (with Chromium for the viewer's browser test).
+# pytest's exit code 5 (no test collected) counts as a failure.
+"$here/scripts/setup.sh"
+rc=0
+"$here/.venv/bin/python" -m pytest -p no:cacheprovider -q "$here/tests/python" || rc=$?
+if [ "$rc" -eq 5 ]; then
+  echo "test.sh: pytest collected no test in tests/python" >&2
+  exit 1
+fi
+exit "$rc"

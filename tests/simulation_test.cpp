@@ -101,12 +101,17 @@ struct RunResult {
 };
 
 RunResult run_lrwalk(const std::string& args) {
-  const fs::path out = fs::temp_directory_path() / "lrwalk_cli_output.txt";
+  // one output file per process and call: ctest runs the CLI tests in parallel
+  static int calls = 0;
+  const fs::path out = fs::temp_directory_path() / ("lrwalk_cli_output_" + std::to_string(::getpid()) +
+                                                    "_" + std::to_string(++calls) + ".txt");
   const std::string cmd = std::string(LRWALK_BINARY) + " " + args + " > " + out.string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(out);
   std::stringstream ss;
   ss << in.rdbuf();
+  in.close();
+  fs::remove(out);
   return {WEXITSTATUS(status), ss.str()};
 }
 

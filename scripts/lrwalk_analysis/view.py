@@ -1,0 +1,55 @@
+"""``scripts/view K.csv --out gait.html [--gif gait.gif]``: watch a trial of ``lrwalk eval
+--kinematics K.csv`` (its terrain is read from K.terrain.csv beside it) in one self-contained
+HTML page, and/or write an animated GIF of it."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .kinematics import load_kinematics, load_terrain, terrain_path_for
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(prog="scripts/view", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("kinematics", type=Path, metavar="K.csv", help="kinematics CSV of lrwalk eval --kinematics")
+    p.add_argument("--out", type=Path, help="HTML page to write (default: K.html unless --gif is given)")
+    p.add_argument("--gif", type=Path, help="animated GIF to write")
+    p.add_argument("--terrain", type=Path, help="terrain CSV (default: K.terrain.csv)")
+    p.add_argument("--rate", type=float, default=100.0, help="frames per simulated second in the page (default 100)")
+    p.add_argument("--gif-fps", type=int, default=25, help="GIF frames per second (default 25)")
+    p.add_argument("--gif-playback", type=float, default=1.0,
+                   help="simulated seconds per real second in the GIF (default 1; 0.5 = slow motion)")
+    p.add_argument("--gif-seconds", type=float, help="only the first N simulated seconds in the GIF")
+    p.add_argument("--title", help="page title (default: the file name)")
+    return p.parse_args(argv)
+
+
+def main(argv=None) -> int:
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    try:
+        kin = load_kinematics(args.kinematics)
+    except (OSError, ValueError) as e:
+        print(f"scripts/view: {e}", file=sys.stderr)
+        return 2
+    terrain_file = args.terrain or terrain_path_for(args.kinematics)
+    terrain = load_terrain(terrain_file)
+    if terrain is None:
+        print(f"scripts/view: no terrain at {terrain_file}: drawing the walker without it", file=sys.stderr)
+    out = args.out if args.out or args.gif else args.kinematics.with_suffix(".html")
+    if out:
+        from .viewer import write_html
+        write_html(kin, terrain, out, title=args.title or f"lrwalk: {args.kinematics.name}", rate_hz=args.rate)
+        print(f"scripts/view: wrote {out}")
+    if args.gif:
+        from .animation import write_gif
+        write_gif(kin, terrain, args.gif, fps=args.gif_fps, playback=args.gif_playback,
+                  max_seconds=args.gif_seconds)
+        print(f"scripts/view: wrote {args.gif}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,25 @@
+"""Shared fixtures of the analysis tests: the package on sys.path, the fixture runs, the binary."""
+
+import os
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+
+FIXTURES = Path(__file__).resolve().parent / "fixtures"
+RUN_LPD_ONLY = FIXTURES / "runs" / "lpd_only"
+RUNS_PRUNED = FIXTURES / "runs" / "pruned"
+WALK = FIXTURES / "kinematics" / "walk.csv"
+
+
+@pytest.fixture
+def lrwalk_binary():
+    """build/lrwalk (or $LRWALK_BUILD_DIR/lrwalk); tests that run it skip when it is not built."""
+    build = os.environ.get("LRWALK_BUILD_DIR")
+    binary = Path(build) / "lrwalk" if build else ROOT / "build" / "lrwalk"
+    if not binary.is_file():
+        pytest.skip(f"{binary} not built")
+    return binary
