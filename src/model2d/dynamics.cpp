@@ -15,7 +15,8 @@ using Mat3 = Eigen::Matrix3d;
 using Mat32 = Eigen::Matrix<double, 3, 2>;
 
 // sin and cos of one angle in plain IEEE double arithmetic, so that every x86-64 machine gives
-// the same bits (the C library picks FMA or SSE2 code by CPU) and no call is needed. The method
+// the same bits (the C library picks FMA or SSE2 code by CPU, which need not round alike) and
+// neither a call nor the library's rounding-mode save and restore is needed. The method
 // and coefficients are those of fdlibm (e_rem_pio2.c, k_sin.c, k_cos.c; Copyright (C) 1993 Sun
 // Microsystems, "Permission to use, copy, modify, and distribute this software is freely granted,
 // provided that this notice is preserved"): Cody-Waite reduction x = n pi/2 + (y0 + y1) with pi/2
@@ -60,6 +61,7 @@ inline int biased_exponent(double x) {
 SinCos sin_cos(double x) {
   constexpr double kPio4 = 7.85398163397448278999e-01;
   constexpr double kMaxReduced = 1.5e6;  // n pi/2 stays exact in the 33-bit pieces up to 2^20
+  if (std::abs(x) < 0x1p-27) return {x, 1.0};  // exact to rounding (and keeps the sign of 0)
   if (std::abs(x) <= kPio4) return {sin_kernel<false>(x, 0.0), cos_kernel<false>(x, 0.0)};
   if (!(std::abs(x) < kMaxReduced)) return {std::sin(x), std::cos(x)};
   constexpr double kToInt = 0x1.8p52;  // adding and subtracting it rounds to an integer
@@ -280,17 +282,15 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
                        const DynamicsOptions& opt, DynamicsEval& out) {
   const double g = m.params.gravity_mps2;
 
-  // joint torques: actuators plus soft limits, joint by joint as joint_limit_torques() does
-  // (each limit torque comes back in a register rather than in a Joint6 reloaded as packets)
-  const JointLimitParams* const limit_of[3] = {&m.params.hip_limit, &m.params.knee_limit,
-                                               &m.params.ankle_limit};
+  // joint torques: actuators plus soft limits
   double tau[kNumJoints];
-  for (int i = 0; i < kNumJoints; ++i) {
-    const double limit = opt.joint_limits
-                             ? joint_limit_torque(*limit_of[i % 3], q[kHipL + i], qd[kHipL + i])
-                             : 0.0;
-    out.limit_torque_Nm[i] = limit;
-    tau[i] = actuator_torque[i] + limit;
+  if (opt.joint_limits) {
+    const Joint6 limit = joint_limit_torques(m.params, q, qd);
+    out.limit_torque_Nm = limit;
+    for (int i = 0; i < kNumJoints; ++i) tau[i] = actuator_torque[i] + limit[i];
+  } else {
+    out.limit_torque_Nm.setZero();
+    for (int i = 0; i < kNumJoints; ++i) tau[i] = actuator_torque[i];
   }
 
   // absolute link angles and rates p = B q (absolute_from_relative): torso, then per leg thigh,
@@ -301,10 +301,12 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
   rate[0] = qd[kTorso];
   for (int side = 0; side < 2; ++side) {
     const int j = kHipL + 3 * side, l = 1 + 3 * side;
-    for (int k = 0; k < 3; ++k) {
-      angle[l + k] = angle[k == 0 ? 0 : l + k - 1] + q[j + k];
-      rate[l + k] = rate[k == 0 ? 0 : l + k - 1] + qd[j + k];
-    }
+    angle[l] = angle[0] + q[j];              // thigh = torso + hip
+    angle[l + 1] = angle[l] + q[j + 1];      // shank = thigh + knee
+    angle[l + 2] = angle[l + 1] + q[j + 2];  // foot = shank + ankle
+    rate[l] = rate[0] + qd[j];
+    rate[l + 1] = rate[l] + qd[j + 1];
+    rate[l + 2] = rate[l + 1] + qd[j + 2];
   }
 
   // hip (x, y) block and its right-hand side: gravity and the convective sum_j S_j w_j^2
@@ -368,8 +370,10 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
         if (pos.y >= ground->max_height_m()) {
           // above the highest ground: cannot touch (the terrain frame is not looked up)
           c = ContactPointResult{};
-          c.position_m = Vec2(pos.x, pos.y);
-          c.velocity_mps = Vec2(vel.x, vel.y);
+          c.position_m.x() = pos.x;
+          c.position_m.y() = pos.y;
+          c.velocity_mps.x() = vel.x;
+          c.velocity_mps.y() = vel.y;
           if (commit) contact_state[cp].in_contact = false;
           continue;
         }
@@ -404,8 +408,8 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
   rhs_x += hip.Q.x;
   rhs_y += hip.Q.y;
 
-  // the 2x2 Schur complement is symmetric positive definite (and well conditioned: about the
-  // total mass on its diagonal): Cramer's rule, one division
+  // the 2x2 Schur complement (symmetric positive definite): Cramer's rule, one division (forward
+  // stable for 2x2 systems, Higham, "Accuracy and Stability of Numerical Algorithms", 1.10.1)
   const double inv_det = 1.0 / (s00 * s11 - s10 * s10);
   const double ax = (s11 * rhs_x - s10 * rhs_y) * inv_det;
   const double ay = (s00 * rhs_y - s10 * rhs_x) * inv_det;

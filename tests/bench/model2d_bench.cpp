@@ -15,6 +15,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "lrwalk/model2d/integrator.hpp"
 #include "lrwalk/model2d/reference_tmt.hpp"
@@ -58,9 +59,9 @@ void BM_FreeFlightStep(benchmark::State& st, IntegratorMethod method) {
   }
   set_step_counters(st);
 }
-BENCHMARK_CAPTURE(BM_FreeFlightStep, semi_implicit_euler, IntegratorMethod::semi_implicit_euler)->MinWarmUpTime(0.1);
-BENCHMARK_CAPTURE(BM_FreeFlightStep, euler, IntegratorMethod::euler)->MinWarmUpTime(0.1);
-BENCHMARK_CAPTURE(BM_FreeFlightStep, rk4, IntegratorMethod::rk4)->MinWarmUpTime(0.1);
+BENCHMARK_CAPTURE(BM_FreeFlightStep, semi_implicit_euler, IntegratorMethod::semi_implicit_euler);
+BENCHMARK_CAPTURE(BM_FreeFlightStep, euler, IntegratorMethod::euler);
+BENCHMARK_CAPTURE(BM_FreeFlightStep, rk4, IntegratorMethod::rk4);
 
 void BM_StandingStep(benchmark::State& st, IntegratorMethod method) {
   const Model2d model = make_model(Human2dParams{});
@@ -102,9 +103,9 @@ void BM_StandingStep(benchmark::State& st, IntegratorMethod method) {
   }
   set_step_counters(st);
 }
-BENCHMARK_CAPTURE(BM_StandingStep, semi_implicit_euler, IntegratorMethod::semi_implicit_euler)->MinWarmUpTime(0.1);
-BENCHMARK_CAPTURE(BM_StandingStep, euler, IntegratorMethod::euler)->MinWarmUpTime(0.1);
-BENCHMARK_CAPTURE(BM_StandingStep, rk4, IntegratorMethod::rk4)->MinWarmUpTime(0.1);
+BENCHMARK_CAPTURE(BM_StandingStep, semi_implicit_euler, IntegratorMethod::semi_implicit_euler);
+BENCHMARK_CAPTURE(BM_StandingStep, euler, IntegratorMethod::euler);
+BENCHMARK_CAPTURE(BM_StandingStep, rk4, IntegratorMethod::rk4);
 
 // accelerations of the free-flight state by the textbook TMT
 void BM_TextbookTmtEval(benchmark::State& st) {
@@ -118,7 +119,7 @@ void BM_TextbookTmtEval(benchmark::State& st) {
   }
   set_step_counters(st);
 }
-BENCHMARK(BM_TextbookTmtEval)->MinWarmUpTime(0.1);
+BENCHMARK(BM_TextbookTmtEval);
 
 // the same accelerations by the fast formulation
 void BM_FastDynamicsEval(benchmark::State& st) {
@@ -133,7 +134,7 @@ void BM_FastDynamicsEval(benchmark::State& st) {
   }
   set_step_counters(st);
 }
-BENCHMARK(BM_FastDynamicsEval)->MinWarmUpTime(0.1);
+BENCHMARK(BM_FastDynamicsEval);
 
 // The console table, then the ratio textbook / fast of the two evaluations (medians when
 // --benchmark_repetitions gives them, else the mean of the runs).
@@ -177,13 +178,21 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   // the ratio line goes with the console table only; json/csv output stays plain
-  bool console = true;
+  bool console = true, warmup_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg.rfind("--benchmark_format=", 0) == 0 && arg != "--benchmark_format=console")
       console = false;
+    if (arg.rfind("--benchmark_min_warmup_time=", 0) == 0) warmup_given = true;
   }
-  benchmark::Initialize(&argc, argv);
+  // a short warm-up before each case (the first case otherwise runs on a cold, slow core)
+  std::vector<char*> args(argv, argv + argc);
+  std::string warmup = "--benchmark_min_warmup_time=0.1";
+  if (!warmup_given) args.insert(args.begin() + 1, warmup.data());
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  argc = n;
+  argv = args.data();
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   if (console) {
     RatioReporter reporter;

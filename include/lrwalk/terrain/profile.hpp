@@ -1,6 +1,7 @@
 // A 2D terrain profile: heights on a regular x grid, linear between points (Section 2.2).
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 namespace lrwalk::terrain {
@@ -26,9 +27,11 @@ class Profile {
     if (heights_.size() < 2) return {heights_.empty() ? 0.0 : heights_[0], 0.0};
     const double u = (x_m - x0_) * inv_dx_;
     if (!(u >= 0.0)) return {heights_.front(), 0.0};  // also catches NaN
-    const auto i = static_cast<std::size_t>(u);
-    if (i + 1 >= heights_.size()) return {heights_.back(), 0.0};
-    const double f = u - static_cast<double>(i);
+    if (!(u < last_u_)) return {heights_.back(), 0.0};
+    // 0 <= u < size - 1: the segment index fits the signed conversions (one instruction each)
+    const auto k = static_cast<std::ptrdiff_t>(u);
+    const auto i = static_cast<std::size_t>(k);
+    const double f = u - static_cast<double>(k);
     const double slope = (heights_[i + 1] - heights_[i]) * inv_dx_;
     return {heights_[i] + f * (heights_[i + 1] - heights_[i]), slope};
   }
@@ -46,6 +49,7 @@ class Profile {
   double dx_ = 0.1;
   double inv_dx_ = 10.0;
   double max_height_ = 0.0;
+  double last_u_ = 0.0;  // index of the last point, size - 1 (as a double)
   std::vector<double> heights_;
 };
 
