@@ -164,3 +164,37 @@ TEST(MaskFile, ReadsTable3LayoutAndRoundTrips) {
 
 }  // namespace
 }  // namespace lrwalk::control
+
+namespace lrwalk::control {
+namespace {
+
+TEST(AngleOutput, PdTowardsTheDesiredAngleWithZeroReferenceVelocity) {
+  // Figure 3b: the sum is a desired angle; tau = d (kp (phi_des - phi) - kd phi')
+  Genotype g = random_genotype(ConnectionMask::fil(L()), OutputMode::angle, 11);
+  g.gait_initiation = false;
+  for (int n = 0; n < 6; ++n) {
+    g.kp[n] = 50.0 + 10.0 * n;
+    g.kd[n] = 2.0 + n;
+  }
+  const LinearReactiveController c(g);
+  Rng rng(StreamPurpose::test, {12});
+  std::array<double, 16> raw{};
+  for (auto& s : raw) s = rng.uniform(-1, 1);
+  raw[model2d::kBias] = 1.0;
+  std::array<double, 6> tau{};
+  c.compute(5.0, raw, tau);
+  std::array<double, 6> expect{};
+  for (int n = 0; n < 6; ++n) {
+    double sum = 0.0;
+    for (int i = 0; i < 16; ++i)
+      sum += g.w_walk(n, i) * (g.normalisation.scale[i] * raw[i] + g.normalisation.shift[i]);
+    const double desired = g.output_scale * sum;
+    const double d = L().drive_sign[n];
+    expect[n] = d * (g.kp[n] * (desired - raw[L().local_angle[n]]) - g.kd[n] * raw[L().local_rate[n]]);
+  }
+  expect[0] -= expect[1];  // Eq. 6
+  for (int n = 0; n < 6; ++n) EXPECT_NEAR(tau[n], expect[n], 1e-9 * (1 + std::abs(expect[n]))) << n;
+}
+
+}  // namespace
+}  // namespace lrwalk::control
