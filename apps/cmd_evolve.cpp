@@ -133,7 +133,7 @@ int run_evolve(const EvolveArgs& a) {
         const bool ours = n == "config.yaml" || n == "generations.csv" || n == "pruning.csv" ||
                           n == "summary.yaml" || n.rfind("checkpoint.yaml", 0) == 0 ||
                           n.rfind("best_", 0) == 0 || n.rfind("tournament_", 0) == 0 ||
-                          n.rfind("final_", 0) == 0;
+                          n.rfind("final_", 0) == 0 || n.rfind("elites_", 0) == 0;
         if (ours && e.is_regular_file()) fs::remove(e.path());
       }
     const int rc = run_dir_experiment(cfg, seed, dir, a.threads, false);
@@ -146,6 +146,7 @@ struct TournamentArgs {
   std::string run_dir;
   std::string stage;
   int terrains = 1000;
+  int tournament_terrains = 20;
   std::uint64_t seed = 12345;
   int threads = -1;
 };
@@ -155,10 +156,13 @@ int run_tournament(const TournamentArgs& a) {
   const auto cfg = evolve::load_experiment_config((dir / "config.yaml").string());
   const std::string stage = a.stage.empty() ? cfg.stages.back().name : a.stage;
   auto ev = parallel::make_openmp_evaluator(cfg.trial, a.threads >= 0 ? a.threads : cfg.threads);
-  const auto r = evolve::rerun_tournament(a.run_dir, stage, a.terrains, a.seed, *ev);
+  const auto r = evolve::rerun_tournament(a.run_dir, stage, a.tournament_terrains, a.terrains,
+                                          a.seed, *ev);
   const trial::TrialSummary s = trial::summarise(r.final_outcomes);
-  std::printf("winner of stage '%s' of %s on %d new terrains (seed %llu)\n", stage.c_str(),
-              a.run_dir.c_str(), s.trials, static_cast<unsigned long long>(a.seed));
+  std::printf("tournament of stage '%s' of %s re-run on new terrains (seed %llu): winner "
+              "(tournament mean %.2f m over %d terrains) on %d more terrains\n",
+              stage.c_str(), a.run_dir.c_str(), static_cast<unsigned long long>(a.seed),
+              r.winner_tournament_mean, a.tournament_terrains, s.trials);
   std::printf("  fall %%          %.1f\n", s.fall_pct);
   std::printf("  fitness         %.2f +- %.2f m\n", s.fitness_m.mean, s.fitness_m.sd);
   std::printf("  C_mt            %.4f +- %.4f\n", s.cmt.mean, s.cmt.sd);
@@ -168,7 +172,8 @@ int run_tournament(const TournamentArgs& a) {
               s.walking_step_length_m.sd);
   std::printf("  double stance   %.2f +- %.2f %%\n", s.walking_double_stance_pct.mean,
               s.walking_double_stance_pct.sd);
-  std::printf("  trials          %s/tournament_rerun_%s.csv\n", a.run_dir.c_str(), stage.c_str());
+  std::printf("  files           %s/{tournament,final,best}_%s_rerun_seed%llu.*\n", a.run_dir.c_str(),
+              stage.c_str(), static_cast<unsigned long long>(a.seed));
   return 0;
 }
 
@@ -191,11 +196,16 @@ void register_evolve(CLI::App& app, Command& cmd) {
 
   auto t = std::make_shared<TournamentArgs>();
   CLI::App* ts = app.add_subcommand(
-      "tournament", "Re-evaluate the tournament winner of a run's stage on new terrains");
+      "tournament", "Re-run the tournament of a run's stage on new terrains: its candidates (the "
+                    "elites of the stage's last generations) on --tournament-terrains, the winner on "
+                    "--terrains");
   ts->add_option("run_dir", t->run_dir, "run directory of lrwalk evolve")->required()
       ->check(CLI::ExistingDirectory);
   ts->add_option("--stage", t->stage, "stage name (default: the last)");
-  ts->add_option("--terrains,-n", t->terrains, "number of new terrains")->capture_default_str();
+  ts->add_option("--terrains,-n", t->terrains, "terrains the winner is measured on")
+      ->capture_default_str();
+  ts->add_option("--tournament-terrains", t->tournament_terrains,
+                 "terrains every candidate is evaluated on")->capture_default_str();
   ts->add_option("--seed,-s", t->seed, "seed of the new terrains")->capture_default_str();
   ts->add_option("--threads,-j", t->threads, "threads (0 = all cores)");
   ts->callback([&cmd, t] { cmd.run = [t] { return run_tournament(*t); }; });

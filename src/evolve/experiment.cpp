@@ -273,9 +273,40 @@ std::string mask_bits(const control::ConnectionMask& m) {
 
 namespace {
 
+// The candidates of a stage's tournament, kept so that `lrwalk tournament` can re-run it.
+void save_elites(const fs::path& path, const std::vector<Genotype>& elites,
+                 const std::vector<long long>& gens) {
+  YAML::Emitter e;
+  e << YAML::Comment("tournament candidates: the best of each of the stage's last generations");
+  e << YAML::BeginSeq;
+  for (std::size_t i = 0; i < elites.size(); ++i)
+    e << YAML::BeginMap << YAML::Key << "generation" << YAML::Value << gens[i] << YAML::Key
+      << "genotype" << YAML::Value << YAML::Literal << control::genotype_to_yaml(elites[i])
+      << YAML::EndMap;
+  e << YAML::EndSeq;
+  write_file_atomic(path.string(), std::string(e.c_str()) + "\n");
+}
+
+void load_elites(const fs::path& path, std::vector<Genotype>& elites, std::vector<long long>& gens) {
+  if (!fs::exists(path)) throw InputError(path.string() + ": no tournament candidates to re-run");
+  try {
+    const YAML::Node n = YAML::LoadFile(path.string());
+    for (const auto& x : n) {
+      gens.push_back(x["generation"].as<long long>());
+      elites.push_back(control::parse_genotype(x["genotype"].as<std::string>(), path.string()));
+    }
+  } catch (const YAML::Exception& e) {
+    throw InputError(path.string() + ": unreadable (" + e.msg + ")");
+  }
+}
+
+// The tournament of a stage: every distinct candidate on the same `tournament_terrains` new
+// terrains of terrain_seed, the best mean wins, the winner on `final_terrains` more. Files get
+// the suffix (empty for the run's own tournament).
 StageResult tournament(const std::vector<Genotype>& elites, const std::vector<long long>& gens,
                        const StageConfig& st, int stage_index, std::uint64_t seed,
-                       int final_terrains, parallel::Evaluator& ev, const fs::path& dir) {
+                       int tournament_terrains, int final_terrains, parallel::Evaluator& ev,
+                       const fs::path& dir, const std::string& suffix) {
   // distinct candidates (elitism copies the same best for many generations)
   std::vector<int> cand;
   std::vector<std::string> texts;
@@ -289,7 +320,7 @@ StageResult tournament(const std::vector<Genotype>& elites, const std::vector<lo
     }
   }
   // every candidate on the same new terrains
-  const int nt = st.tournament.terrains;
+  const int nt = tournament_terrains;
   std::vector<parallel::EvalTask> tasks;
   for (int c : cand)
     for (int j = 0; j < nt; ++j)
@@ -314,7 +345,7 @@ StageResult tournament(const std::vector<Genotype>& elites, const std::vector<lo
       best = static_cast<int>(k);
     }
   }
-  write_file_atomic((dir / ("tournament_" + st.name + ".csv")).string(), csv);
+  write_file_atomic((dir / ("tournament_" + st.name + suffix + ".csv")).string(), csv);
   StageResult r;
   r.name = st.name;
   r.winner = elites[cand[best]];
@@ -331,9 +362,9 @@ StageResult tournament(const std::vector<Genotype>& elites, const std::vector<lo
     ev.evaluate(ft, r.final_outcomes);
     std::string fcsv = trial::trials_csv_header();
     for (int j = 0; j < final_terrains; ++j) fcsv += trial::trials_csv_row(j, seed, r.final_outcomes[j]);
-    write_file_atomic((dir / ("final_" + st.name + ".csv")).string(), fcsv);
+    write_file_atomic((dir / ("final_" + st.name + suffix + ".csv")).string(), fcsv);
   }
-  control::save_genotype(r.winner, (dir / ("best_" + st.name + ".yaml")).string());
+  control::save_genotype(r.winner, (dir / ("best_" + st.name + suffix + ".yaml")).string());
   return r;
 }
 
@@ -582,8 +613,9 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
     say("tournament of stage '" + st.name + "': " + std::to_string(s.elites.size()) +
         " elites on " + std::to_string(st.tournament.terrains) + " terrains, winner on " +
         std::to_string(st.tournament.final_terrains));
+    save_elites(dir / ("elites_" + st.name + ".yaml"), s.elites, s.elite_generation);
     StageResult r = tournament(s.elites, s.elite_generation, st, s.stage, seed,
-                               st.tournament.final_terrains, ev, dir);
+                               st.tournament.terrains, st.tournament.final_terrains, ev, dir, "");
     s.winners[st.name] = r.winner;
     s.winner_means[st.name] = r.winner_tournament_mean;
     results.push_back(std::move(r));
@@ -602,34 +634,20 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
 }
 
 StageResult rerun_tournament(const std::string& run_dir, const std::string& stage,
-                             int final_terrains, std::uint64_t seed,
+                             int tournament_terrains, int final_terrains, std::uint64_t seed,
                              parallel::Evaluator& evaluator) {
   const fs::path dir(run_dir);
   const ExperimentConfig cfg = load_experiment_config((dir / "config.yaml").string());
-  const std::string config_hash = hex(fnv1a(write_config(cfg)));
-  const RunState s = parse_checkpoint((dir / "checkpoint.yaml").string(), config_hash);
   int idx = -1;
   for (std::size_t k = 0; k < cfg.stages.size(); ++k)
     if (cfg.stages[k].name == stage) idx = static_cast<int>(k);
   if (idx < 0) throw InputError(run_dir + ": no stage '" + stage + "' in config.yaml");
-  if (!s.winners.count(stage))
-    throw InputError(run_dir + ": stage '" + stage + "' has not finished yet");
-  // the winner of the stage on new terrains of the requested seed
-  StageResult r;
-  r.name = stage;
-  r.winner = s.winners.at(stage);
-  std::vector<parallel::EvalTask> ft;
-  for (int j = 0; j < final_terrains; ++j)
-    ft.push_back({&r.winner,
-                  {seed, static_cast<std::uint64_t>(idx), static_cast<std::uint64_t>(j),
-                   static_cast<std::uint64_t>(parallel::TerrainKind::eval)},
-                  cfg.stages[idx].torque_budget_Nms});
-  r.final_outcomes.resize(ft.size());
-  evaluator.evaluate(ft, r.final_outcomes);
-  std::string csv = trial::trials_csv_header();
-  for (int j = 0; j < final_terrains; ++j) csv += trial::trials_csv_row(j, seed, r.final_outcomes[j]);
-  write_file_atomic((dir / ("tournament_rerun_" + stage + ".csv")).string(), csv);
-  return r;
+  std::vector<Genotype> elites;
+  std::vector<long long> gens;
+  load_elites(dir / ("elites_" + stage + ".yaml"), elites, gens);
+  if (elites.empty()) throw InputError(run_dir + ": stage '" + stage + "' has no candidates");
+  return tournament(elites, gens, cfg.stages[idx], idx, seed, tournament_terrains, final_terrains,
+                    evaluator, dir, "_rerun_seed" + std::to_string(seed));
 }
 
 }  // namespace lrwalk::evolve

@@ -145,9 +145,11 @@ bool run_experiment(const ExperimentConfig& config, std::uint64_t run_seed,
                     const std::string& run_dir, parallel::Evaluator& evaluator, bool resume,
                     const Progress& progress, const std::atomic<bool>* stop = nullptr);
 
-/// Re-runs the tournament of a stage of a finished (or checkpointed) run directory.
+/// Re-runs the tournament of a finished stage of a run directory on new terrains of `seed`: its
+/// candidates (elites_<stage>.yaml) on tournament_terrains terrains, the best mean wins, the
+/// winner on final_terrains more. Writes tournament_/final_/best_<stage>_rerun_seed<S> files.
 StageResult rerun_tournament(const std::string& run_dir, const std::string& stage,
-                             int final_terrains, std::uint64_t seed,
+                             int tournament_terrains, int final_terrains, std::uint64_t seed,
                              parallel::Evaluator& evaluator);
 
 }  // namespace lrwalk::evolve
