@@ -109,11 +109,7 @@ std::filesystem::path masks_dir() {
   return std::filesystem::path(LRWALK_SOURCE_DIR) / "configs" / "masks";
 }
 
-std::string fmt(double x) {
-  char buf[32];
-  auto res = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, res.ptr);
-}
+std::string fmt(double x) { return format_double(x); }
 
 }  // namespace
 
@@ -235,11 +231,9 @@ Genotype parse_genotype(const std::string& text, const std::string& name) {
 }
 
 Genotype load_genotype(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open genotype file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_genotype(ss.str(), path);
+  std::string text;
+  if (!read_text_file(path, text)) throw InputError(path + ": cannot open genotype file");
+  return parse_genotype(text, path);
 }
 
 std::string genotype_to_yaml(const Genotype& g) {

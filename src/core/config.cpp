@@ -1,5 +1,7 @@
 #include "lrwalk/core/config.hpp"
 
+#include "lrwalk/core/io.hpp"
+
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -66,11 +68,9 @@ YamlDoc parse_yaml_text(const std::string& text, const std::string& name) {
 }
 
 YamlDoc load_yaml_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_yaml_text(ss.str(), path);
+  std::string text;
+  if (!read_text_file(path, text)) throw InputError(path + ": cannot open file");
+  return parse_yaml_text(text, path);
 }
 
 void apply_override(YamlDoc& doc, const std::string& assignment) {
@@ -176,11 +176,8 @@ void YamlReader::fail_at(const std::string& p, const YAML::Node& n, const std::s
 }
 
 YAML::Node YamlWriter::format_double(double x) {
-  // shortest text that reads back to the same double
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, x);
   YAML::Node n;
-  n = std::string(buf, res.ptr);
+  n = format_double(x);  // shortest text that reads back to the same double
   return n;
 }
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 
 namespace lrwalk {
@@ -29,6 +30,21 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
+std::string format_double(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+bool read_text_file(const std::string& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  text = ss.str();
+  return true;
+}
+
 void write_file_atomic(const std::string& path, std::string_view text) {
   AtomicFile f(path);
   f.stream() << text;
@@ -41,9 +57,7 @@ void CsvRow::sep() {
 
 CsvRow& CsvRow::add(double x) {
   sep();
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  line_.append(buf, r.ptr);
+  line_ += format_double(x);
   return *this;
 }
 

@@ -77,11 +77,7 @@ namespace {
 
 constexpr int kCheckpointVersion = 1;
 
-std::string fmt(double x) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
+std::string fmt(double x) { return format_double(x); }
 
 std::uint64_t fnv1a(std::string_view s) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -162,11 +158,8 @@ std::string checkpoint_text(const RunState& s, const std::string& config_hash) {
 }
 
 RunState parse_checkpoint(const std::string& path, const std::string& config_hash) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read checkpoint");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  std::string text;
+  if (!read_text_file(path, text)) throw InputError(path + ": cannot read checkpoint");
   const auto pos = text.rfind("checksum: ");
   if (pos == std::string::npos || text.back() != '\n')
     throw InputError(path + ": corrupt checkpoint (no checksum line); refusing to resume");

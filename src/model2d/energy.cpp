@@ -4,13 +4,9 @@ namespace lrwalk::model2d {
 
 EnergyMomentum energy_momentum(const Model2d& model, const Vec9& q, const Vec9& qd) {
   const auto& par = model.params;
-  const std::array<double, 7> mass = {par.torso.mass_kg, par.thigh.mass_kg, par.shank.mass_kg,
-                                      par.foot.mass_kg,  par.thigh.mass_kg, par.shank.mass_kg,
-                                      par.foot.mass_kg};
-  const std::array<double, 7> inertia = {par.torso.inertia_kgm2, par.thigh.inertia_kgm2,
-                                         par.shank.inertia_kgm2, par.foot.inertia_kgm2,
-                                         par.thigh.inertia_kgm2, par.shank.inertia_kgm2,
-                                         par.foot.inertia_kgm2};
+  const BodyInertia bodies = body_inertia(par);
+  const auto& mass = bodies.mass_kg;
+  const auto& inertia = bodies.inertia_kgm2;
   const Kinematics k = forward_kinematics(model, q, qd);
   EnergyMomentum e{0.0, 0.0, Vec2::Zero(), 0.0, Vec2::Zero()};
   for (int i = 0; i < 7; ++i) {

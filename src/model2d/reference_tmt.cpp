@@ -172,13 +172,9 @@ ReferenceTmt reference_tmt(const Model2d& model, const Vec9& q, const Vec9& qd,
   }
 
   // M = diag(m, m, I) per body, in the order torso, thigh, shank, foot (left), thigh, shank, foot
-  const std::array<double, 7> mass = {par.torso.mass_kg, par.thigh.mass_kg, par.shank.mass_kg,
-                                      par.foot.mass_kg,  par.thigh.mass_kg, par.shank.mass_kg,
-                                      par.foot.mass_kg};
-  const std::array<double, 7> inertia = {par.torso.inertia_kgm2, par.thigh.inertia_kgm2,
-                                         par.shank.inertia_kgm2, par.foot.inertia_kgm2,
-                                         par.thigh.inertia_kgm2, par.shank.inertia_kgm2,
-                                         par.foot.inertia_kgm2};
+  const BodyInertia bodies = body_inertia(par);
+  const auto& mass = bodies.mass_kg;
+  const auto& inertia = bodies.inertia_kgm2;
   for (int b = 0; b < 7; ++b) {
     r.mass_diagonal[3 * b] = mass[b];
     r.mass_diagonal[3 * b + 1] = mass[b];

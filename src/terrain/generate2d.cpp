@@ -24,9 +24,7 @@ struct RangeChecker {
   void operator()(const char* key, const T& value, const Range& range) {
     const auto x = static_cast<double>(value);
     if (!std::isfinite(x) || !range.contains(x)) {
-      char buf[32];
-      auto r = std::to_chars(buf, buf + sizeof buf, x);
-      throw InputError(source, 0, key, "a number in " + range.describe(), std::string(buf, r.ptr));
+      throw InputError(source, 0, key, "a number in " + range.describe(), format_double(x));
     }
   }
 };

@@ -30,6 +30,12 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+/// The shortest text that reads back to the same double (std::to_chars).
+std::string format_double(double x);
+
+/// The whole content of a text file; false if it cannot be opened.
+bool read_text_file(const std::string& path, std::string& text);
+
 /// Writes a whole text file atomically.
 void write_file_atomic(const std::string& path, std::string_view text);
 

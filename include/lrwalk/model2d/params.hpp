@@ -2,6 +2,7 @@
 // Defaults are the paper's values; configs/models/human2d.yaml lists them and any can be overridden.
 #pragma once
 
+#include <array>
 #include <numbers>
 
 #include "lrwalk/core/config.hpp"
@@ -114,6 +115,19 @@ struct Human2dParams {
     v("contact", contact);
   }
 };
+
+/// Mass (kg) and inertia about the centre of mass (kg m^2) of the seven bodies, in the body order
+/// torso, thigh_l, shank_l, foot_l, thigh_r, shank_r, foot_r.
+struct BodyInertia {
+  std::array<double, 7> mass_kg;
+  std::array<double, 7> inertia_kgm2;
+};
+inline BodyInertia body_inertia(const Human2dParams& p) {
+  return {{p.torso.mass_kg, p.thigh.mass_kg, p.shank.mass_kg, p.foot.mass_kg, p.thigh.mass_kg,
+           p.shank.mass_kg, p.foot.mass_kg},
+          {p.torso.inertia_kgm2, p.thigh.inertia_kgm2, p.shank.inertia_kgm2, p.foot.inertia_kgm2,
+           p.thigh.inertia_kgm2, p.shank.inertia_kgm2, p.foot.inertia_kgm2}};
+}
 
 /// The key ("hip_limit", "knee_limit", "ankle_limit") of the first joint limit with min > max,
 /// or nullptr when all are consistent.
