@@ -36,12 +36,6 @@ struct EvolveArgs {
   bool force = false;
 };
 
-std::string fmt2(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", x);
-  return b;
-}
-
 evolve::Progress make_progress() {
   const bool tty = ::isatty(STDERR_FILENO);
   evolve::Progress p;

@@ -59,7 +59,9 @@ TEST(Genotype, MaskedWeightsAreZeroAndCheckRefusesOtherwise) {
   EXPECT_NO_THROW(g.check());
   for (int n = 0; n < 6; ++n)
     for (int i = 0; i < 16; ++i)
-      if (!g.mask(n, i)) EXPECT_EQ(g.w_walk(n, i), 0.0);
+      if (!g.mask(n, i)) {
+        EXPECT_EQ(g.w_walk(n, i), 0.0);
+      }
   g.w_walk(0, model2d::kPhiIl) = 1e-9;
   EXPECT_THROW(g.check(), std::invalid_argument);
 }

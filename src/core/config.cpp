@@ -177,7 +177,7 @@ void YamlReader::fail_at(const std::string& p, const YAML::Node& n, const std::s
 
 YAML::Node YamlWriter::format_double(double x) {
   YAML::Node n;
-  n = format_double(x);  // shortest text that reads back to the same double
+  n = lrwalk::format_double(x);  // shortest text that reads back to the same double
   return n;
 }
 
