@@ -6,6 +6,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${LRWALK_BUILD_DIR:-$here/build}
 "$here/scripts/setup.sh" --check >/dev/null 2>&1 || "$here/scripts/setup.sh"
 if [ ! -f "$build/build.ninja" ]; then
+  echo "lrwalk: configuring and building in $build (first use: a few minutes on 2 cores)" >&2
   cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 fi
 # quiet unless something goes wrong
