@@ -50,9 +50,17 @@ ExperimentConfig load_experiment_config(const std::string& path,
         throw InputError(doc.file, ln, key + ".mask", "lpd, fil or a mask file", e.what());
       }
     }
-    if (st.init == StageInit::bootstrap && s == 0)
+    if (st.init == StageInit::bootstrap && s == 0 && st.bootstrap_from.empty())
       throw InputError(doc.file, ln, key + ".init",
-                       "a previous stage whose winner the population is centred on", "bootstrap");
+                       "a previous stage whose winner the population is centred on, or "
+                       "bootstrap_from: GENOTYPE", "bootstrap");
+    if (!st.bootstrap_from.empty()) {
+      try {
+        (void)control::load_genotype(st.bootstrap_from);
+      } catch (const InputError& e) {
+        throw InputError(doc.file, ln, key + ".bootstrap_from", "a genotype file", e.what());
+      }
+    }
     if (st.prune && s == 0)
       throw InputError(doc.file, ln, key + ".prune", "a previous stage (the pruning reference)",
                        "pruning in the first stage");
@@ -479,7 +487,9 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
             g.mask_name = st.mask;
           }
       } else if (st.init == StageInit::bootstrap) {
-        const Genotype& centre = s.winners.at(cfg.stages[s.stage - 1].name);
+        const Genotype centre = st.bootstrap_from.empty()
+                                    ? s.winners.at(cfg.stages[s.stage - 1].name)
+                                    : control::load_genotype(st.bootstrap_from);
         s.population = bootstrap_population(centre, control::mask_by_name(st.mask, layout), st.mask,
                                             st.bootstrap_sigma, pop_size, seed,
                                             static_cast<std::uint64_t>(s.stage), false);

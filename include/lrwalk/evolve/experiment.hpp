@@ -64,6 +64,9 @@ struct StageConfig {
   std::string mask = "lpd";          ///< lpd | fil | a mask file (configs/masks/); for carry: kept
   StageInit init = StageInit::pd;
   double bootstrap_sigma = 0.05;     ///< N(0, sigma) on every weight of a bootstrapped population
+  /// Genotype file a bootstrapped population is centred on instead of the previous stage's
+  /// winner (e.g. an LPD winner of another run, for RSIL runs "biasing the LPD weights").
+  std::string bootstrap_from;
   int generations = 500;             ///< length (for pruning stages: the maximum)
   double torque_budget_Nms = 3000;   ///< C_tau of every evaluation (3000 LPD, 1000 others)
   StrategyConfig strategy;
@@ -75,6 +78,7 @@ struct StageConfig {
     v("mask", mask);
     v("init", init);
     v("bootstrap_sigma", bootstrap_sigma, at_least(0));
+    v("bootstrap_from", bootstrap_from);
     v("generations", generations, between(1, 1e7));
     v("torque_budget", torque_budget_Nms, above(0, "N m s"));
     v("strategy", strategy);
