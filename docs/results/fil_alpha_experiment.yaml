@@ -1,4 +1,4 @@
-# FIL from the paper run's LPD winner, to compare learning-rate self-adaptation settings
+# FIL from the LPD winner of our paper run (configs/paper2d/pipeline.yaml, seed 1), to compare learning-rate self-adaptation settings
 seed: 1
 threads: 1
 trial:
@@ -8,7 +8,7 @@ stages:
   - name: fil
     mask: fil
     init: bootstrap
-    bootstrap_from: /work/paper_runs/pipeline_seed1/best_lpd.yaml
+    bootstrap_from: docs/results/paper_lpd_winner_seed1.yaml   # run from the project root
     bootstrap_sigma: 0.05
     generations: 150
     torque_budget: 1000
