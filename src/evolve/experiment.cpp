@@ -123,12 +123,14 @@ struct RunState {
 // every genotype as a literal block holding its genotype file text, which parse_genotype reads
 // back bit-exactly. (Only the genotypes may be literal blocks: a literal block keeps a trailing
 // line break, so a key or number written that way would not read back as itself.)
-std::string checkpoint_text(const RunState& s, const std::string& config_hash) {
+std::string checkpoint_text(const RunState& s, const std::string& config_hash,
+                            const std::string& config_file_hash) {
   YAML::Emitter e;
   const auto genotype = [&](const Genotype& g) { e << YAML::Literal << control::genotype_to_yaml(g); };
   e << YAML::BeginMap;
   e << YAML::Key << "lrwalk_checkpoint" << YAML::Value << kCheckpointVersion;
   e << YAML::Key << "config_hash" << YAML::Value << config_hash;
+  e << YAML::Key << "config_file_hash" << YAML::Value << config_file_hash;
   e << YAML::Key << "stage" << YAML::Value << s.stage;
   e << YAML::Key << "stage_generation" << YAML::Value << s.stage_generation;
   e << YAML::Key << "generation" << YAML::Value << s.generation;
@@ -165,7 +167,12 @@ std::string checkpoint_text(const RunState& s, const std::string& config_hash) {
   return body + "checksum: " + hex(fnv1a(body)) + "\n";
 }
 
-RunState parse_checkpoint(const std::string& path, const std::string& config_hash) {
+// The checkpoint belongs to the config when it was written for the same resolved config, or —
+// after an upgrade that added keys with defaults — for the same config.yaml file, unedited, which
+// the caller has checked still resolves to the config it runs (file_matches_config).
+RunState parse_checkpoint(const std::string& path, const std::string& config_hash,
+                          const std::string& config_file_hash = "",
+                          bool file_matches_config = false) {
   std::string text;
   if (!read_text_file(path, text)) throw InputError(path + ": cannot read checkpoint");
   const auto pos = text.rfind("checksum: ");
@@ -180,7 +187,10 @@ RunState parse_checkpoint(const std::string& path, const std::string& config_has
     const YAML::Node n = YAML::Load(body);
     if (n["lrwalk_checkpoint"].as<int>() != kCheckpointVersion)
       throw InputError(path + ": checkpoint format version differs; refusing to resume");
-    if (n["config_hash"].as<std::string>() != config_hash)
+    const bool same_config = n["config_hash"].as<std::string>() == config_hash;
+    const bool same_file = file_matches_config && n["config_file_hash"].IsDefined() &&
+                           n["config_file_hash"].as<std::string>() == config_file_hash;
+    if (!same_config && !same_file)
       throw InputError(path + ": checkpoint was written for a different config (config.yaml "
                               "changed); refusing to resume");
     s.stage = n["stage"].as<int>();
@@ -415,9 +425,17 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
     if (progress.message) progress.message(m);
   };
 
+  const fs::path config_file = dir / "config.yaml";
+  std::string config_file_hash;
   RunState s;
   if (resume) {
-    s = parse_checkpoint(ckpt.string(), config_hash);
+    std::string file_text;
+    bool file_matches_config = false;
+    if (read_text_file(config_file.string(), file_text)) {
+      config_file_hash = hex(fnv1a(file_text));
+      file_matches_config = write_config(load_experiment_config(config_file.string())) == config_text;
+    }
+    s = parse_checkpoint(ckpt.string(), config_hash, config_file_hash, file_matches_config);
     if (s.stage >= static_cast<int>(cfg.stages.size())) {
       say("run in " + run_dir + " is already complete; nothing to resume");
       return true;
@@ -428,14 +446,17 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
     say("resuming at stage '" + cfg.stages[s.stage].name + "', generation " +
         std::to_string(s.stage_generation));
   } else {
-    write_file_atomic((dir / "config.yaml").string(),
-                      "# resolved config (defaults filled in); run seed " + std::to_string(seed) +
-                          "\n" + config_text);
+    const std::string file_text = "# resolved config (defaults filled in); run seed " +
+                                  std::to_string(seed) + "\n" + config_text;
+    write_file_atomic(config_file.string(), file_text);
+    config_file_hash = hex(fnv1a(file_text));
     write_file_atomic(gens_csv.string(), generations_header());
     write_file_atomic(prune_csv.string(), "generation,stage_generation,elite_connections,"
                                           "elite_nonlocal,mean_connections,elite_mask\n");
   }
-  auto save = [&]() { write_file_atomic(ckpt.string(), checkpoint_text(s, config_hash)); };
+  auto save = [&]() {
+    write_file_atomic(ckpt.string(), checkpoint_text(s, config_hash, config_file_hash));
+  };
 
   std::vector<StageResult> results;
   // winners of stages completed before a resume are in the state; their final figures are
