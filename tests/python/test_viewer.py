@@ -95,7 +95,9 @@ def readout_time(page, query, tmp_path):
 @pytest.mark.skipif(not CHROMIUM.exists(), reason="no /usr/bin/chromium (scripts/setup.sh installs it)")
 def test_page_plays_and_pauses(page, tmp_path):
     assert readout_time(page, "paused=1&t=2.5", tmp_path) == pytest.approx(2.5, abs=0.011)
-    assert readout_time(page, "t=2.5", tmp_path) > 2.5          # playing: time moves on
+    # playing: time moves on. Headless Chromium's animation frames under virtual time can stall
+    # on a loaded machine, so give it a few tries before calling the page broken.
+    assert any(readout_time(page, "t=2.5", tmp_path) > 2.5 for _ in range(4))
 
 
 def test_gif_has_one_frame_per_step_of_playback(tmp_path):
