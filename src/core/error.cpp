@@ -26,8 +26,4 @@ InputError::InputError(const std::string& file, int line, const std::string& key
 
 InputError::InputError(const std::string& message) : std::runtime_error(message) {}
 
-DivergenceError::DivergenceError(double t_s, const std::string& what)
-    : std::runtime_error("simulation diverged at t = " + std::to_string(t_s) + " s: " + what),
-      t_s_(t_s) {}
-
 }  // namespace lrwalk

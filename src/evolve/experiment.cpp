@@ -626,14 +626,13 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
       }
     }
     // the stage's winner
-    s.previous_elite_fitness.assign(
-        s.elite_fitness.end() -
-            std::min<long>(static_cast<long>(s.elite_fitness.size()),
-                           cfg.stages.size() > static_cast<std::size_t>(s.stage + 1) &&
-                                   cfg.stages[s.stage + 1].prune
-                               ? cfg.stages[s.stage + 1].prune->reference
-                               : 50),
-        s.elite_fitness.end());
+    // the pruning reference: the elites of this stage's last `reference` generations, for a
+    // pruning stage that follows (50, the paper's window, otherwise)
+    const bool next_prunes = s.stage + 1 < static_cast<int>(cfg.stages.size()) &&
+                             cfg.stages[s.stage + 1].prune.has_value();
+    const long window = std::min<long>(static_cast<long>(s.elite_fitness.size()),
+                                       next_prunes ? cfg.stages[s.stage + 1].prune->reference : 50);
+    s.previous_elite_fitness.assign(s.elite_fitness.end() - window, s.elite_fitness.end());
     say("tournament of stage '" + st.name + "': " + std::to_string(s.elites.size()) +
         " elites on " + std::to_string(st.tournament.terrains) + " terrains, winner on " +
         std::to_string(st.tournament.final_terrains));

@@ -51,15 +51,6 @@ class OpenMpEvaluator final : public Evaluator {
 
 }  // namespace
 
-terrain::Profile task_ground(const trial::TrialConfig& config, const EvalTask& task) {
-  return ground_for(terrain_params(config), task);
-}
-
-trial::TrialOutcome run_task(const model2d::Model2d& model, const trial::TrialConfig& config,
-                             const EvalTask& task) {
-  return run_one(model, config, terrain_params(config), task);
-}
-
 std::unique_ptr<Evaluator> make_openmp_evaluator(const trial::TrialConfig& config, int threads) {
   return std::make_unique<OpenMpEvaluator>(config, threads);
 }

@@ -25,14 +25,4 @@ class InputError : public std::runtime_error {
   std::string key_;
 };
 
-/// Thrown when a simulation diverges (NaN, inf or absurd velocities). A result, not a crash.
-class DivergenceError : public std::runtime_error {
- public:
-  DivergenceError(double t_s, const std::string& what);
-  double time_s() const { return t_s_; }
-
- private:
-  double t_s_;
-};
-
 }  // namespace lrwalk

@@ -39,13 +39,6 @@ class Evaluator {
   long long trials_ = 0;
 };
 
-/// The ground of a task (Section 2.2 profile from the trial config's terrain preset).
-terrain::Profile task_ground(const trial::TrialConfig& config, const EvalTask& task);
-
-/// Runs one task (builds the controller, the ground and the model's trial).
-trial::TrialOutcome run_task(const model2d::Model2d& model, const trial::TrialConfig& config,
-                             const EvalTask& task);
-
 /// OpenMP threads (threads <= 0: OMP_NUM_THREADS or all cores), dynamic schedule.
 std::unique_ptr<Evaluator> make_openmp_evaluator(const trial::TrialConfig& config, int threads);
 /// One thread, in order (the reference for determinism tests).
