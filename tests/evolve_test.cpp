@@ -358,6 +358,42 @@ TEST(Operators, LearningRatesStayPositiveUnderLargeSteps) {
   EXPECT_GT(hi, 1e3);
 }
 
+TEST(Operators, AdditiveLearningRatesTakeTheGenesGaussianStepReflectedAtZero) {
+  // alpha_n += sigma N(0,1): far from 0 the step has sd sigma and mean 0; near 0 it reflects, so
+  // alpha stays > 0 and its distribution is |alpha + sigma N(0,1)|
+  const std::vector<double> alpha = {2.0, 1.0, 0.5, 0.01, 0.001, 1.5};
+  const Genotype base = lpd_with_alphas(alpha);
+  StrategyConfig cfg;
+  cfg.sigma = 0.05;
+  cfg.alpha_mutation = AlphaMutation::additive;
+  const int draws = 4000;
+  std::vector<double> sum(kNets, 0.0), sum2(kNets, 0.0), abs_sum(kNets, 0.0);
+  for (int r = 0; r < draws; ++r) {
+    Genotype g = base;
+    Rng rng(StreamPurpose::test, {12, static_cast<std::uint64_t>(r)});
+    mutate(g, cfg, rng);
+    for (int n = 0; n < kNets; ++n) {
+      ASSERT_GT(g.learning_rate[n], 0.0);
+      const double d = g.learning_rate[n] - alpha[n];
+      sum[n] += d;
+      sum2[n] += d * d;
+      abs_sum[n] += g.learning_rate[n];
+    }
+  }
+  for (int n : {0, 1, 5}) {  // 10 sigma or more from 0: a plain Gaussian step
+    const double mean = sum[n] / draws;
+    EXPECT_NEAR(std::sqrt(sum2[n] / draws - mean * mean) / cfg.sigma, 1.0, 0.04);
+    EXPECT_LT(std::abs(mean), 4.0 * cfg.sigma / std::sqrt(draws));
+  }
+  // near 0: E|a + s Z| = s sqrt(2/pi) exp(-a^2/2s^2) + a (1 - 2 Phi(-a/s)); for a << s ~ s sqrt(2/pi)
+  for (int n : {3, 4}) {
+    const double s = cfg.sigma, a = alpha[n];
+    const double expect = s * std::sqrt(2.0 / std::numbers::pi) * std::exp(-a * a / (2 * s * s)) +
+                          a * std::erf(a / (s * std::sqrt(2.0)));
+    EXPECT_NEAR(abs_sum[n] / draws / expect, 1.0, 0.04) << n;
+  }
+}
+
 TEST(Operators, TInitStaysInZeroToTwoUnderLargeMutations) {
   StrategyConfig cfg;
   cfg.t_init_sigma_s = 5.0;  // many interval widths
@@ -1125,6 +1161,26 @@ class RecordingEvaluator final : public parallel::Evaluator {
     calls.push_back(std::move(c));
   }
 };
+
+TEST(EvolveRun, BootstrapLearningRateStartsEveryMemberAtThatAlpha) {
+  // stage 1 (fil) bootstraps on the LPD winner; with bootstrap_learning_rate every member of its
+  // first generation has that alpha in every network, whatever the winner had self-adapted to
+  const ExperimentConfig cfg = tiny_config({"stages[1].bootstrap_learning_rate=0.7"});
+  ASSERT_EQ(cfg.stages[1].init, StageInit::bootstrap);
+  const fs::path dir = fresh_dir("bootstrap_alpha");
+  RecordingEvaluator ev;
+  ev.base = [](long long g) { return 10.0 + static_cast<double>(g); };
+  Progress p;
+  ASSERT_TRUE(run_experiment(cfg, kSeed, dir.string(), ev, false, p));
+  const int first_fil = cfg.stages[0].generations;
+  const auto& fil0 = ev.calls.at(static_cast<std::size_t>(first_fil) + 2).genotypes;  // + tournament, final
+  ASSERT_FALSE(fil0.empty());
+  for (const auto& g : fil0)
+    for (double a : g.learning_rate) EXPECT_EQ(a, 0.7);
+  const auto& lpd_last = ev.calls.at(static_cast<std::size_t>(first_fil) - 1).genotypes;
+  EXPECT_TRUE(std::any_of(lpd_last.begin(), lpd_last.end(),
+                          [](const Genotype& g) { return g.learning_rate[0] != 0.7; }));
+}
 
 TEST(EvolveRun, EveryGenerationIsMadeByThePapersOperators) {
   const ExperimentConfig cfg = tiny_config();

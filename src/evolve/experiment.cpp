@@ -584,6 +584,9 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
         s.population = bootstrap_population(centre, control::mask_by_name(st.mask, layout), st.mask,
                                             st.bootstrap_sigma, pop_size, seed,
                                             static_cast<std::uint64_t>(s.stage), false);
+        if (st.bootstrap_learning_rate)
+          for (auto& g : s.population)
+            for (auto& a : g.learning_rate) a = *st.bootstrap_learning_rate;
       }  // carry: the population bred at the end of the previous stage goes on
       s.stage_started = true;
       s.stage_generation = 0;

@@ -45,6 +45,9 @@ Genotype crossover(const Genotype& a, const Genotype& b, Rng& rng) {
 }
 
 namespace {
+// the additive rule's floor: an alpha of exactly 0 would freeze its network for good
+constexpr double kMinAdditiveAlpha = 1e-6;
+
 double reflect_into(double x, double lo, double hi) {
   // mirror at the bounds until inside (a mutation may overshoot several widths)
   const double w = hi - lo;
@@ -56,7 +59,16 @@ double reflect_into(double x, double lo, double hi) {
 
 void mutate(Genotype& g, const StrategyConfig& cfg, Rng& rng) {
   const int nn = g.layout.num_networks(), ni = g.layout.num_inputs();
-  for (int n = 0; n < nn; ++n) g.learning_rate[n] *= std::exp(cfg.alpha_tau * rng.normal());
+  for (int n = 0; n < nn; ++n) {
+    double& a = g.learning_rate[n];
+    if (cfg.alpha_mutation == AlphaMutation::lognormal) {
+      a *= std::exp(cfg.alpha_tau * rng.normal());
+    } else {
+      // reflected at 0 so that alpha stays > 0 with the same Gaussian step on both sides
+      a = std::abs(a + cfg.sigma * rng.normal());
+      if (a < kMinAdditiveAlpha) a = kMinAdditiveAlpha;
+    }
+  }
   for (int n = 0; n < nn; ++n) {
     const double sd = cfg.sigma * g.learning_rate[n];
     for (int i = 0; i < ni; ++i) {

@@ -85,6 +85,9 @@ struct StageConfig {
   /// Genotype file a bootstrapped population is centred on instead of the previous stage's
   /// winner (e.g. an LPD winner of another run, for RSIL runs "biasing the LPD weights").
   std::string bootstrap_from;
+  /// Learning rates of a bootstrapped population: absent, every member keeps the centre's
+  /// (self-adapted) alpha; a value, every alpha_n starts at it (e.g. 1, "biased around unity").
+  std::optional<double> bootstrap_learning_rate;
   int generations = 500;             ///< length (for pruning stages: the maximum)
   double torque_budget_Nms = 3000;   ///< C_tau of every evaluation (3000 LPD, 1000 others)
   StrategyConfig strategy;
@@ -106,6 +109,7 @@ struct StageConfig {
     v("init", init);
     v("bootstrap_sigma", bootstrap_sigma, at_least(0));
     v("bootstrap_from", bootstrap_from);
+    v("bootstrap_learning_rate", bootstrap_learning_rate, above(0));
     v("generations", generations, between(1, 1e7));
     v("torque_budget", torque_budget_Nms, above(0, "N m s"));
     v("strategy", strategy);

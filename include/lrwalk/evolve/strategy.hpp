@@ -8,7 +8,9 @@
 // generation is the same whatever order or thread makes its children.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "lrwalk/control/genotype.hpp"
@@ -16,6 +18,17 @@
 #include "lrwalk/core/rng.hpp"
 
 namespace lrwalk::evolve {
+
+/// How the learning rates alpha_n mutate (the paper: "the learning rates were constrained to be
+/// greater than zero"; its rule is not stated, docs/REPRODUCTION.md).
+enum class AlphaMutation {
+  lognormal,  ///< alpha_n *= exp(alpha_tau N(0,1)): the evolution-strategy standard
+  additive,   ///< alpha_n += sigma N(0,1), reflected at 0: the same Gaussian as every other gene
+};
+constexpr auto enum_names(AlphaMutation) {
+  return std::array{std::pair{AlphaMutation::lognormal, "lognormal"},
+                    std::pair{AlphaMutation::additive, "additive"}};
+}
 
 /// Operator settings of one stage.
 struct StrategyConfig {
@@ -25,6 +38,7 @@ struct StrategyConfig {
   double p_crossover = 0.25;      ///< crossover only
   double p_mutation = 0.25;       ///< mutation only (the rest: crossover then mutation)
   double sigma = 0.05;            ///< mutation size (0.05 LPD, 0.005 FIL/SIL/RSIL)
+  AlphaMutation alpha_mutation = AlphaMutation::lognormal;
   double alpha_tau = 0.1;         ///< log-normal step of the learning rates: a *= exp(tau N(0,1))
   double t_init_sigma_s = 0.05;   ///< mutation size of t_init (s), reflected into [0, 2]
   template <class V>
@@ -35,6 +49,7 @@ struct StrategyConfig {
     v("p_crossover", p_crossover, between(0, 1));
     v("p_mutation", p_mutation, between(0, 1));
     v("sigma", sigma, at_least(0));
+    v("alpha_mutation", alpha_mutation);
     v("alpha_tau", alpha_tau, at_least(0));
     v("t_init_sigma", t_init_sigma_s, at_least(0, "s"));
   }
@@ -53,7 +68,8 @@ int parent_count(const StrategyConfig& cfg, int population);
 /// other gene is taken from either parent with probability 1/2.
 control::Genotype crossover(const control::Genotype& a, const control::Genotype& b, Rng& rng);
 
-/// Gaussian mutation in place: alpha_n *= exp(alpha_tau N(0,1)); every connected weight of
+/// Gaussian mutation in place: alpha_n *= exp(alpha_tau N(0,1)) (lognormal) or alpha_n +=
+/// sigma N(0,1) reflected at 0 (additive); every connected weight of
 /// network n (walk and init) += N(0, sigma alpha_n); t_init += N(0, t_init_sigma) reflected into
 /// [0, 2]; angle-output PD gains += N(0, sigma alpha_n) kept >= 0. Masked weights stay zero.
 void mutate(control::Genotype& g, const StrategyConfig& cfg, Rng& rng);
