@@ -8,6 +8,7 @@
 
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/trial/stepper.hpp"
 #include "lrwalk/terrain/presets.hpp"
 
 namespace lrwalk::trial {
@@ -17,22 +18,6 @@ using namespace model2d;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// true when the knee of the leg whose hip joint is q index j is below the terrain
-bool knee_below_ground(const Model2d& model, const terrain::Profile& ground, const Vec9& q, int j) {
-  const double thigh = q[kTorso] + q[j];
-  const double l = model.params.thigh.length_m;
-  const double x = q[kX] + l * std::sin(thigh), y = q[kY] - l * std::cos(thigh);
-  return y < ground.height(x);
-}
-
-// largest |slope| of the profile's segments (0 beyond its ends, where it is flat)
-double max_abs_slope(const terrain::Profile& ground) {
-  const std::vector<double>& h = ground.heights_m();
-  double m = 0.0;
-  for (std::size_t i = 1; i < h.size(); ++i) m = std::max(m, std::abs(h[i] - h[i - 1]));
-  return h.size() < 2 ? 0.0 : m / ground.dx_m();
-}
 
 }  // namespace
 
@@ -174,112 +159,15 @@ TrialOutcome run_trial(const Model2d& model, const control::LinearReactiveContro
     throw std::invalid_argument("run_trial: the controller's layout is not the 2D layout (" +
                                 std::to_string(layout.num_inputs()) + " inputs, " +
                                 std::to_string(layout.num_networks()) + " networks)");
-  const IntegratorConfig& integrator = cfg.integrator;
-  const double dt = integrator.dt_s;
-  const FallConfig& fall = cfg.fall;
-  const double inv_dt = 1.0 / dt;
-  const long long max_steps = std::max(1LL, std::llround(cfg.time_cap_s / dt));
-  // steps to the next sink sample and the next stall sample (counters: no division in the loop)
-  const int sink_every = sink ? sink->every() : 1;
-  int to_sample = 0;
-  // a knee is at most a thigh length below and beside the hip, where the ground is at most
-  // slope * thigh length above the ground under the hip: a hip higher than this over the
-  // ground cannot have a knee in it, and the knees need not be computed
-  const double knee_check_below_m =
-      model.params.thigh.length_m * (1.0 + max_abs_slope(ground)) + 1e-9;
-
-  // the standing start; one committed evaluation registers the points already on the ground
-  const double x0 = cfg.start.hip_x_m;
-  State2d s = standing_state(model, x0, ground.height(x0));
-  DynamicsEval ev;
-  {
-    DynamicsOptions opt;
-    opt.joint_limits = cfg.joint_limits;
-    evaluate_dynamics(model, &ground, s.q, s.qd, Joint6::Zero(), s.contacts, true, opt, ev);
-  }
-
-  StallMonitor stall(cfg.stall, dt, x0);
-
-  TrialAccounting acc;
-  GaitAccounting gait;
-  control::Leg stance = control::Leg::left;
-  std::array<double, kNumInputs2d> raw{};
+  // the loop: contacts -> roles -> sense (begin_step) -> controller -> joint torques -> step,
+  // account, fall rules (advance)
+  Trial2dStepper stepper(model, ground, cfg, sink);
   std::array<double, kNumNetworks2d> tau_net{};
-  Vec9 q_before, qd_before;
-  EndReason reason = EndReason::none;
-  double end_x = x0, end_t = 0.0;
-
-  for (long long k = 0;; ++k) {
-    // roles from the contacts of the last step (at k = 0: of the initial state)
-    const FootContacts fc = foot_contacts(model, s.q, ev.contacts);
-    const control::Roles roles = control::assign_roles(
-        fc.left, fc.right, fc.left_ankle_x_m, fc.right_ankle_x_m, stance);
-    if (roles.flight) {  // Section 2.4: a flight phase is a fall
-      reason = EndReason::flight;
-      end_x = s.q[kX];
-      end_t = s.t_s;
-      break;
-    }
-    stance = roles.stance;
-
-    // sense -> control -> actuate
-    sense(s.q, s.qd, roles, raw);
-    controller.compute(s.t_s, raw, tau_net);
-    const Joint6 tau = joint_torques(tau_net, roles);
-
-    // step (ev then holds the contacts of the state at the start of the step)
-    q_before = s.q;
-    qd_before = s.qd;
-    const double t_before = s.t_s;
-    const double cost_before = acc.torque_cost_Nms;
-    const StepStatus status = step(model, &ground, s, tau, integrator, cfg.joint_limits, &ev);
-    if (status == StepStatus::diverged) {  // a result, not a crash: the last sane state counts
-      reason = EndReason::diverged;
-      end_x = q_before[kX];
-      end_t = t_before;
-      break;
-    }
-
-    // account: torque cost and positive work of the step's constant torques (Eq. 4, Section 3.3)
-    const Joint6 rate =
-        (s.q.segment<kNumJoints>(kHipL) - q_before.segment<kNumJoints>(kHipL)) * inv_dt;
-    acc.add_step(tau, rate, dt);
-    const bool left_down = ev.contacts[kHeelL].touching || ev.contacts[kToeL].touching;
-    const bool right_down = ev.contacts[kHeelR].touching || ev.contacts[kToeR].touching;
-    gait.add_step(t_before, dt, left_down, right_down, fc.left_ankle_x_m, fc.right_ankle_x_m);
-    if (sink && to_sample-- == 0) {
-      to_sample = sink_every - 1;
-      sink->record(KinematicsSample{t_before, q_before, qd_before,
-                                    {ev.contacts[kHeelL].touching, ev.contacts[kToeL].touching,
-                                     ev.contacts[kHeelR].touching, ev.contacts[kToeR].touching},
-                                    roles, tau, cost_before, q_before[kX]});
-    }
-
-    end_x = s.q[kX];
-    end_t = s.t_s;
-    // falls, in this order: hip low, torso angle, knee or hip in the ground
-    const double hip_over_ground = s.q[kY] - ground.height(s.q[kX]);
-    if (hip_over_ground < fall.min_hip_height_m) {
-      reason = EndReason::hip_low;
-      break;
-    }
-    if (std::abs(s.q[kTorso]) > fall.max_torso_angle_rad) {
-      reason = EndReason::torso_angle;
-      break;
-    }
-    if (fall.knee_contact && hip_over_ground < knee_check_below_m &&
-        (hip_over_ground < 0.0 || knee_below_ground(model, ground, s.q, kHipL) ||
-         knee_below_ground(model, ground, s.q, kHipR))) {
-      reason = EndReason::body_contact;
-      break;
-    }
-    // normal ends: budget spent, time cap, no progress
-    reason = normal_end(acc, cfg.torque_budget_Nms, k, max_steps, stall, s.q[kX]);
-    if (reason != EndReason::none) break;
+  while (stepper.begin_step()) {
+    controller.compute(stepper.time_s(), stepper.raw_sensors(), tau_net);
+    if (stepper.advance(joint_torques(tau_net, stepper.roles())) != EndReason::none) break;
   }
-
-  return trial_outcome(reason, end_x - x0, end_t, acc, gait,
-                       model.total_mass_kg * model.params.gravity_mps2);
+  return stepper.outcome();
 }
 
 }  // namespace lrwalk::trial

@@ -322,7 +322,8 @@ class KinematicsCsvWriter : public KinematicsSink {
 /// Runs one trial of the controller on the ground from the standing pose at config.start.hip_x.
 /// The model must be make_model(config.model) (or any model: its parameters are used as given);
 /// the controller must have the 2D layout (std::invalid_argument otherwise). Allocation-free
-/// inside the loop; deterministic: the same arguments give the same bits.
+/// inside the loop; deterministic: the same arguments give the same bits. The loop's body is
+/// Trial2dStepper (stepper.hpp), which other drivers (the Gymnasium environment) share.
 TrialOutcome run_trial(const model2d::Model2d& model,
                        const control::LinearReactiveController& controller,
                        const terrain::Profile& ground, const TrialConfig& config,

@@ -1,0 +1,79 @@
+// A 2D trial taken one integrator step at a time: the body of run_trial's loop (trial.hpp) as a
+// class that owns the walker's state, its roles and the trial's accounting, so that the torques
+// of a step can come from the linear reactive controller (run_trial) or from outside (the
+// Gymnasium environment of the Python module, docs/PYTHON.md). One source of truth: run_trial is
+//   while (stepper.begin_step()) stepper.advance(torques from the controller);
+#pragma once
+
+#include <array>
+
+#include "lrwalk/control/roles.hpp"
+#include "lrwalk/model2d/dynamics.hpp"
+#include "lrwalk/model2d/model.hpp"
+#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/terrain/profile.hpp"
+#include "lrwalk/trial/trial.hpp"
+
+namespace lrwalk::trial {
+
+class Trial2dStepper {
+ public:
+  /// The walker standing at config.start.hip_x on the ground. model, ground and config must
+  /// outlive the stepper (they are kept by reference, never written).
+  Trial2dStepper(const model2d::Model2d& model, const terrain::Profile& ground,
+                 const TrialConfig& config, KinematicsSink* sink = nullptr);
+
+  /// Starts a step: the stance/swing roles from the contacts of the last step (Section 2.4) and
+  /// the raw sensor values under them. False when the trial has ended (then or before: a flight
+  /// phase ends it here).
+  bool begin_step();
+  /// Ends the step begun by begin_step with these actuator torques (Joint6 order, N m): one
+  /// integrator step, the accounting (Eq. 4, Section 3.3), the fall rules and the normal ends.
+  /// Returns why the trial ended, EndReason::none while it goes on.
+  EndReason advance(const model2d::Joint6& torque_Nm);
+
+  /// The roles and the raw sensor values (model2d::sense) of the step begun last.
+  const control::Roles& roles() const { return roles_; }
+  const std::array<double, model2d::kNumInputs2d>& raw_sensors() const { return raw_; }
+  /// The walker's state (after the last step).
+  const model2d::State2d& state() const { return s_; }
+  double time_s() const { return s_.t_s; }
+  /// Which contact points touch the ground in the state (heel_l, toe_l, heel_r, toe_r).
+  std::array<bool, model2d::kNumContactPoints> touching() const {
+    return {ev_.contacts[model2d::kHeelL].touching, ev_.contacts[model2d::kToeL].touching,
+            ev_.contacts[model2d::kHeelR].touching, ev_.contacts[model2d::kToeR].touching};
+  }
+  /// Torque cost spent so far (Eq. 4), N m s, and hip x travelled, m.
+  double torque_cost_Nms() const { return acc_.torque_cost_Nms; }
+  double distance_m() const { return end_x_ - x0_; }
+  bool ended() const { return reason_ != EndReason::none; }
+  EndReason reason() const { return reason_; }
+  /// The outcome and metrics of the trial so far (final once ended()).
+  TrialOutcome outcome() const;
+
+ private:
+  const model2d::Model2d& model_;
+  const terrain::Profile& ground_;
+  const TrialConfig& cfg_;
+  KinematicsSink* sink_;
+  double dt_, inv_dt_;
+  long long max_steps_;
+  int sink_every_;
+  int to_sample_ = 0;
+  double knee_check_below_m_;
+  double x0_;
+  model2d::State2d s_;
+  model2d::DynamicsEval ev_;
+  StallMonitor stall_;
+  TrialAccounting acc_;
+  GaitAccounting gait_;
+  control::Leg stance_ = control::Leg::left;
+  control::Roles roles_;
+  model2d::FootContacts fc_;
+  std::array<double, model2d::kNumInputs2d> raw_{};
+  long long k_ = 0;  // the step begun last
+  EndReason reason_ = EndReason::none;
+  double end_x_, end_t_ = 0.0;
+};
+
+}  // namespace lrwalk::trial
