@@ -25,6 +25,7 @@
 #include "lrwalk/parallel/mpi_evaluator.hpp"
 #include "lrwalk/terrain/generate2d.hpp"
 #include "lrwalk/trial/evaluate.hpp"
+#include "lrwalk/trial3d/eval_trial.hpp"
 #include "lrwalk/trial3d/trial3d.hpp"
 
 namespace lrwalk::app {
@@ -45,37 +46,10 @@ struct EvalArgs {
   parallel::mpi::Options mpi;
 };
 
-// The trial of an evaluation, 2D or 3D as the genotype's model says: its config (the 2D or the
-// 3D trial config read from --config with the --set overrides), runner and a few facts.
-struct EvalTrial {
-  std::string model;  // "2d" or "3d"
-  trial::TrialConfig cfg2d;
-  trial3d::Trial3dConfig cfg3d;
-  std::shared_ptr<const parallel::TrialRunner> runner;
-  std::string resolved;  // the resolved config text
-  double torque_budget_Nms = 0, time_cap_s = 0;
-  std::string preset;
-};
+using trial3d::EvalTrial;
 
 EvalTrial load_eval_trial(const EvalArgs& a, const std::string& model) {
-  EvalTrial t;
-  t.model = model;
-  if (model == "3d") {
-    t.cfg3d = trial3d::load_trial3d_config(a.config, a.overrides);
-    t.runner = trial3d::make_trial3d_runner(t.cfg3d);
-    t.resolved = write_config(t.cfg3d);
-    t.torque_budget_Nms = t.cfg3d.torque_budget_Nms;
-    t.time_cap_s = t.cfg3d.time_cap_s;
-    t.preset = t.cfg3d.terrain.preset;
-  } else {
-    t.cfg2d = trial::load_trial_config(a.config, a.overrides);
-    t.runner = parallel::make_trial2d_runner(t.cfg2d);
-    t.resolved = write_config(t.cfg2d);
-    t.torque_budget_Nms = t.cfg2d.torque_budget_Nms;
-    t.time_cap_s = t.cfg2d.time_cap_s;
-    t.preset = t.cfg2d.terrain.preset;
-  }
-  return t;
+  return trial3d::load_eval_trial(model, a.config, a.overrides);
 }
 
 // MPI: what every rank of the session builds from its own reading of the command line
@@ -143,8 +117,8 @@ int run_eval(const EvalArgs& a) {
   const auto evaluator = parallel::mpi::make_evaluator(mpi_session(a, et), mpi_info, a.mpi);
   std::vector<parallel::EvalTask> tasks(static_cast<std::size_t>(a.terrains));
   for (int i = 0; i < a.terrains; ++i)
-    tasks[static_cast<std::size_t>(i)] = {&genotype, {a.seed, static_cast<std::uint64_t>(i), 0, 0},
-                                          et.torque_budget_Nms, 0, 1.0, 2};
+    tasks[static_cast<std::size_t>(i)] =
+        trial3d::eval_task(et, genotype, a.seed, static_cast<std::uint64_t>(i));
   std::vector<trial::TrialOutcome> outcomes(tasks.size());
   evaluator->evaluate(tasks, outcomes);
   const double wall_s =
@@ -164,18 +138,10 @@ int run_eval(const EvalArgs& a) {
     trial::TrialOutcome again;
     if (et.model == "3d") {
       trial3d::Kinematics3dCsvWriter writer(kin->stream(), a.kinematics_every);
-      const terrain::Heightfield field = trial3d::task_heightfield(et.cfg3d, et.preset, tasks[k]);
-      again = trial3d::run_trial3d(control::LinearReactiveController(genotype), field, et.cfg3d,
-                                   &writer);
-      write_terrain = [field](const std::string& path) {
-        terrain::write_heightfield_csv(field, path);
-      };
+      again = trial3d::run_eval_task(et, tasks[k], nullptr, &writer, &write_terrain);
     } else {
       trial::KinematicsCsvWriter writer(kin->stream(), a.kinematics_every);
-      again = trial::run_trial_on_terrain(genotype, et.cfg2d, a.seed, a.kinematics_trial, &writer);
-      const terrain::Profile ground = trial::trial_terrain(trial::trial_terrain_params(et.cfg2d),
-                                                           a.seed, a.kinematics_trial);
-      write_terrain = [ground](const std::string& path) { terrain::write_profile_csv(ground, path); };
+      again = trial3d::run_eval_task(et, tasks[k], &writer, nullptr, &write_terrain);
     }
     if (!same_outcome(again, outcomes[k]))
       throw std::runtime_error("trial " + std::to_string(a.kinematics_trial) +
