@@ -14,6 +14,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# the Python module (python/) links the static libraries into a shared object
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Floating point: no -ffast-math, no FMA contraction, one documented instruction set, so that a run
 # gives the same bits on every x86-64 machine (docs/ARCHITECTURE.md, "Determinism").
@@ -69,6 +71,9 @@ message(STATUS "lrwalk: MPI support ${LRWALK_HAVE_MPI}")
 file(GLOB LRWALK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
 add_executable(lrwalk ${LRWALK_APP_SOURCES})
 target_link_libraries(lrwalk PRIVATE lrwalk_lib CLI11::CLI11)
+
+# ---- the Python module `lrwalk` (python/CMakeLists.txt; LRWALK_PYTHON) ---------------------------
+add_subdirectory(python)
 
 # ---- tests and benchmarks -----------------------------------------------------------------------
 if(LRWALK_BUILD_TESTS)

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs lrwalk's system dependencies from Debian packages (non-interactive, idempotent),
-# and the Python analysis packages into a virtual environment (.venv) when requirements exist.
+# and the Python packages into a virtual environment (.venv) that sees the source tree's
+# lrwalk_analysis and the build's Python module lrwalk (lrwalk_dev.pth, docs/PYTHON.md).
 #   scripts/setup.sh            install what is missing
 #   scripts/setup.sh --check    exit 1 if something is missing, install nothing
+#   LRWALK_BUILD_DIR            the build whose Python module the .venv imports (default: build/)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -20,9 +22,24 @@ for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
+req="$here/scripts/requirements.txt"
+venv="$here/.venv"
+stamp="$venv/.requirements.sha256"
+build=${LRWALK_BUILD_DIR:-$here/build}
+# the .pth line of the .venv: the analysis package from the source tree, lrwalk from the build
+pth_lines=$(printf '%s\n%s\n' "$here/scripts" "$build/python")
+pth_file() { "$venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])' 2>/dev/null; }
+
 if [ "${1:-}" = "--check" ]; then
-  [ ${#missing[@]} -eq 0 ] && exit 0
-  echo "missing packages: ${missing[*]}" >&2
+  ok=1
+  if [ ${#missing[@]} -gt 0 ]; then echo "missing packages: ${missing[*]}" >&2; ok=0; fi
+  if [ -f "$req" ]; then
+    if [ "$(cat "$stamp" 2>/dev/null)" != "$(sha256sum "$req" | cut -d' ' -f1)" ] ||
+       [ "$(cat "$(pth_file)/lrwalk_dev.pth" 2>/dev/null)" != "$pth_lines" ]; then
+      echo "the Python environment .venv is missing or out of date" >&2; ok=0
+    fi
+  fi
+  [ "$ok" -eq 1 ] && exit 0
   exit 1
 fi
 
@@ -35,11 +52,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# Python analysis environment (scripts/report, scripts/view), pinned in scripts/requirements.txt.
-req="$here/scripts/requirements.txt"
+# The Python environment, pinned in scripts/requirements.txt.
 if [ -f "$req" ]; then
-  venv="$here/.venv"
-  stamp="$venv/.requirements.sha256"
   want=$(sha256sum "$req" | cut -d' ' -f1)
   if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
     echo "setup: creating Python environment in .venv" >&2
@@ -47,6 +61,9 @@ if [ -f "$req" ]; then
     "$venv/bin/pip" install -q --disable-pip-version-check -r "$req"
     echo "$want" > "$stamp"
   fi
+  # what an editable install does, without building the C++ core a second time: the .venv
+  # imports lrwalk_analysis from scripts/ and lrwalk from the build (python/CMakeLists.txt)
+  echo "$pth_lines" > "$(pth_file)/lrwalk_dev.pth"
 fi
 
 # Headless Chromium for the gait viewer's browser test (tests/python/test_viewer.py, which skips

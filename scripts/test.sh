@@ -11,7 +11,8 @@ ctest --output-on-failure -j "$(nproc)" --timeout 600
 # passing (its MPI tests skip).
 if [ "${CI:-}" = "true" ]; then
   nompi="$build-nompi"
-  cmake -S "$here" -B "$nompi" -G Ninja -DLRWALK_MPI=OFF -DLRWALK_BUILD_BENCHMARKS=OFF > /dev/null
+  cmake -S "$here" -B "$nompi" -G Ninja -DLRWALK_MPI=OFF -DLRWALK_BUILD_BENCHMARKS=OFF \
+    -DLRWALK_PYTHON=OFF > /dev/null
   ninja -C "$nompi" > /dev/null
   echo "test.sh: the build without MPI ($nompi):"
   (cd "$nompi" && ctest --output-on-failure --progress -j "$(nproc)" --timeout 600)
