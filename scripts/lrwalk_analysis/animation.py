@@ -25,7 +25,7 @@ def write_gif(kin: pd.DataFrame, terrain, out, fps=25, playback=1.0, max_seconds
     pts = stick_points(kin)
     hip = pts["hip"]
     cost = kin["torque_cost"].to_numpy(float) if "torque_cost" in kin else np.zeros(len(t))
-    cam_y = pd.Series(hip[:, 1]).rolling(max(1, int(SPEED_WINDOW_S / max(np.median(np.diff(t)), 1e-9))),
+    cam_y = pd.Series(hip[:, 1]).rolling(max(1, int(SPEED_WINDOW_S / max(float(np.median(np.diff(t))), 1e-9))),
                                          center=True, min_periods=1).mean().to_numpy()
 
     fig, ax = plt.subplots(figsize=(width_m * 2.0, height_m * 2.0), dpi=dpi)

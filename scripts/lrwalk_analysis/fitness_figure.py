@@ -77,6 +77,7 @@ def curve_groups(runs: list[Run]) -> list[CurveGroup]:
         for si, name in enumerate(seq):
             per_run = []
             for r in members:
+                assert r.generations is not None  # members have generations (above)
                 g = r.generations[r.generations["stage"].astype(str) == name]
                 g = g.sort_values("stage_generation")
                 scale = LPD_SCALE if r.stages[si].framework == "LPD" else 1.0

@@ -42,7 +42,7 @@ _FOOT_COM_FROM_ANKLE = (0.5 * FOOT_LENGTH_M - HEEL_TO_ANKLE_M, 0.0, -ANKLE_HEIGH
 
 #: Named points in body coordinates (relative to the body's centre of mass): the joints, the
 #: torso top and the middle of the heel and toe edges of each sole (the contact points).
-POINTS_IN_BODY_M = {
+POINTS_IN_BODY_M: dict[str, tuple[str, tuple[float, ...]]] = {
     "pelvis": ("torso", (0.0, 0.0, -TORSO_COM_M)),
     "torso_top": ("torso", (0.0, 0.0, TORSO_LENGTH_M - TORSO_COM_M)),
 }

@@ -15,9 +15,18 @@ from pathlib import Path
 import pandas as pd
 
 from . import density_figure, filmstrip_figure, fitness_figure, survival_figure, tables
-from .kinematics import (EvalTrial, default_lrwalk_binary, load_kinematics, load_terrain,
-                         run_trials, terrain_path_for, trial_config_for, write_trial_config)
-from .paper import DEFAULT_PATH as PAPER_PATH, load_paper_results
+from .kinematics import (
+    EvalTrial,
+    default_lrwalk_binary,
+    load_kinematics,
+    load_terrain,
+    run_trials,
+    terrain_path_for,
+    trial_config_for,
+    write_trial_config,
+)
+from .paper import DEFAULT_PATH as PAPER_PATH
+from .paper import load_paper_results
 from .rundir import Run, RunDirError, find_runs
 from .strides import gait_metrics
 
@@ -111,7 +120,7 @@ def choose_stage(runs: list[Run], wanted: str | None):
     if wanted:
         pick = next(((r, s) for r, s in finished if s.name == wanted), None)
         return (*pick, "") if pick else (None, None, f"no run has a finished stage '{wanted}'")
-    with_init = [(r, s) for r, s in finished if s.winner.get("gait_initiation")]
+    with_init = [(r, s) for r, s in finished if (s.winner or {}).get("gait_initiation")]
     pick = next(((r, s) for r, s in with_init if s.name == "fil"), None) or next(iter(with_init), None)
     if pick:
         return (*pick, "")

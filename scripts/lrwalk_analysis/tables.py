@@ -18,7 +18,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from .layout import FRAMEWORKS, INPUTS, NETWORKS, NETWORK_TITLES, is_fixed
+from .layout import FRAMEWORKS, INPUTS, NETWORK_TITLES, NETWORKS, is_fixed
 from .paper import PaperResults
 from .rundir import Run
 

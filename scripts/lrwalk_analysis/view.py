@@ -15,8 +15,14 @@ import argparse
 import sys
 from pathlib import Path
 
-from .kinematics import (kinematics_is_3d, load_heightfield, load_kinematics, load_kinematics3d,
-                         load_terrain, terrain_path_for)
+from .kinematics import (
+    kinematics_is_3d,
+    load_heightfield,
+    load_kinematics,
+    load_kinematics3d,
+    load_terrain,
+    terrain_path_for,
+)
 
 
 def parse_args(argv):
@@ -52,17 +58,17 @@ def main(argv=None) -> int:
     out = args.out if args.out or args.gif else args.kinematics.with_suffix(".html")
     if out:
         if three_d:
-            from .viewer3d import write_html3d as write_html
+            from .viewer3d import write_html3d as write_page
         else:
-            from .viewer import write_html
-        write_html(kin, terrain, out, title=args.title or f"{kind}: {args.kinematics.name}", rate_hz=args.rate)
+            from .viewer import write_html as write_page  # type: ignore[assignment]
+        write_page(kin, terrain, out, title=args.title or f"{kind}: {args.kinematics.name}", rate_hz=args.rate)
         print(f"scripts/view: wrote {out}{tag}")
     if args.gif:
         if three_d:
-            from .animation3d import write_gif3d as write_gif
+            from .animation3d import write_gif3d as write_anim
         else:
-            from .animation import write_gif
-        write_gif(kin, terrain, args.gif, fps=args.gif_fps, playback=args.gif_playback,
+            from .animation import write_gif as write_anim  # type: ignore[assignment]
+        write_anim(kin, terrain, args.gif, fps=args.gif_fps, playback=args.gif_playback,
                   max_seconds=args.gif_seconds)
         print(f"scripts/view: wrote {args.gif}{tag}")
     return 0

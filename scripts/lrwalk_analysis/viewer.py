@@ -17,8 +17,15 @@ import numpy as np
 import pandas as pd
 
 from .geometry import POINTS, stick_points_array
-from .viewer_common import SPEED_WINDOW_S, common_data, frame_at, moving_average, sample_frames, \
-    trailing_speed, write_page
+from .viewer_common import (
+    SPEED_WINDOW_S,
+    common_data,
+    frame_at,
+    moving_average,
+    sample_frames,
+    trailing_speed,
+    write_page,
+)
 
 __all__ = ["SPEED_WINDOW_S", "frame_at", "frame_data", "hip_screen_position", "write_html"]
 

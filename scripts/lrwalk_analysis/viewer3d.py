@@ -20,8 +20,15 @@ import pandas as pd
 
 from . import style
 from .geometry3d import BODIES, BOX_SIZE_M, POINTS_IN_BODY_M, body_poses
-from .viewer_common import SPEED_WINDOW_S, common_data, frame_at, moving_average, sample_frames, \
-    trailing_speed, write_page
+from .viewer_common import (
+    SPEED_WINDOW_S,
+    common_data,
+    frame_at,
+    moving_average,
+    sample_frames,
+    trailing_speed,
+    write_page,
+)
 
 __all__ = ["BODY_COLOURS", "CAMERA", "LIGHT", "SPEED_WINDOW_S", "camera", "frame_at", "frame_data3d",
            "project", "screen_position", "terrain_window", "write_html3d"]
@@ -75,7 +82,7 @@ def frame_data3d(kin: pd.DataFrame, heightfield, rate_hz=100.0) -> dict:
     return data
 
 
-def terrain_window(hf, x_lo, x_hi) -> dict:
+def terrain_window(hf, x_lo, x_hi) -> dict | None:
     """The heightfield between x_lo and x_hi as a regular grid: x0, dx, nx, y0, dy, ny and z row
     by row (y outer, x inner)."""
     i = np.flatnonzero((hf.x >= x_lo) & (hf.x <= x_hi))

@@ -1,13 +1,14 @@
-"""Shared fixtures of the analysis tests: the package on sys.path, the fixture runs, the binary."""
+"""Shared fixtures of the Python tests: the fixture runs, the binary.
+
+The packages (lrwalk_analysis, lrwalk) come from the project's .venv (scripts/setup.sh).
+"""
 
 import os
-import sys
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
 
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 RUN_LPD_ONLY = FIXTURES / "runs" / "lpd_only"

@@ -2,8 +2,8 @@
 
 import numpy as np
 import pytest
-from conftest import RUN_LPD_ONLY, RUNS_PRUNED
 
+from conftest import RUN_LPD_ONLY, RUNS_PRUNED
 from lrwalk_analysis import fitness_figure
 from lrwalk_analysis.rundir import find_runs
 

@@ -2,8 +2,8 @@
 
 import numpy as np
 import pytest
-from conftest import WALK
 
+from conftest import WALK
 from lrwalk_analysis.geometry import stick_points
 from lrwalk_analysis.kinematics import load_kinematics, load_terrain, terrain_path_for
 

@@ -1,8 +1,8 @@
 """The controller layout of the analysis is lrwalk's (names and order of inputs and networks)."""
 
 import yaml
-from conftest import RUN_LPD_ONLY, RUNS_PRUNED
 
+from conftest import RUN_LPD_ONLY, RUNS_PRUNED
 from lrwalk_analysis.layout import INPUTS, LOCAL_INPUTS, NETWORKS, is_fixed, parse_mask
 
 

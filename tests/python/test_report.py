@@ -3,7 +3,6 @@
 import subprocess
 
 from conftest import ROOT, RUN_LPD_ONLY, RUNS_PRUNED, WALK
-
 from lrwalk_analysis import report
 
 

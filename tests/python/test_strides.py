@@ -5,11 +5,11 @@ import subprocess
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import RUN_LPD_ONLY, WALK
-from synthetic import synthetic_walk
 
+from conftest import RUN_LPD_ONLY, WALK
 from lrwalk_analysis import strides as S
 from lrwalk_analysis.kinematics import load_kinematics
+from synthetic import synthetic_walk
 
 
 def strikes_of(df):

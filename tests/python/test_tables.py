@@ -6,8 +6,8 @@ import subprocess
 import numpy as np
 import pytest
 import yaml
-from conftest import ROOT, RUN_LPD_ONLY, RUNS_PRUNED
 
+from conftest import ROOT, RUN_LPD_ONLY, RUNS_PRUNED
 from lrwalk_analysis import tables
 from lrwalk_analysis.layout import INPUTS, NETWORKS, is_fixed, parse_mask
 from lrwalk_analysis.paper import load_paper_results

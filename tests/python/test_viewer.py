@@ -8,9 +8,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import WALK
 from PIL import Image
 
+from conftest import WALK
 from lrwalk_analysis import style, view, viewer
 from lrwalk_analysis.kinematics import load_kinematics, load_terrain, terrain_path_for
 

@@ -8,13 +8,13 @@ import subprocess
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import ROOT, WALK
 from PIL import Image
-from test_viewer import CHROMIUM, screenshot, walker_pixels
 
+from conftest import ROOT, WALK
 from lrwalk_analysis import geometry3d as g3
 from lrwalk_analysis import style, view, viewer3d
 from lrwalk_analysis.kinematics import kinematics_is_3d, load_heightfield, load_kinematics3d
+from test_viewer import CHROMIUM, screenshot, walker_pixels
 
 
 def _ry(theta):
