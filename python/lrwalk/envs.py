@@ -189,8 +189,12 @@ def render_walker(sim: Any, i: int, width_px: int = 480, height_px: int = 320) -
 
 
 class Planar7VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
-    """num_envs walkers of Planar7Env stepped together in C++ (OpenMP threads, GIL released),
-    with Gymnasium's next-step autoreset: the step after an episode ended resets that walker."""
+    """num_envs walkers of Planar7Env stepped together in C++ (GIL released), with Gymnasium's
+    next-step autoreset: the step after an episode ended resets that walker.
+
+    threads > 1 (0: all cores) steps the walkers on OpenMP threads; one step of a walker is only
+    ~20 microseconds of work, so this pays only for many walkers on otherwise idle cores (on a
+    loaded machine the threads' barrier every step costs more than it saves)."""
 
     metadata = {"render_modes": ["rgb_array"], "autoreset_mode": AutoresetMode.NEXT_STEP}
 
@@ -203,7 +207,7 @@ class Planar7VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
         frame_skip: int = 10,
         max_torque_Nm: float = 200.0,
         torque_cost_weight: float = 1e-3,
-        threads: int = 0,
+        threads: int = 1,
     ) -> None:
         self.num_envs = num_envs
         self.render_mode = render_mode
