@@ -2,8 +2,8 @@ cmake_minimum_required(VERSION 3.20)
 project(lrwalk VERSION 0.1.0 LANGUAGES CXX)
 
 # ---- options ------------------------------------------------------------------------------------
-option(LRWALK_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(LRWALK_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(LRWALK_BUILD_TESTS "Build the GoogleTest suite (skipped when GoogleTest is missing)" ON)
+option(LRWALK_BUILD_BENCHMARKS "Build the Google Benchmark suite (skipped when Google Benchmark is missing)" ON)
 option(LRWALK_NATIVE "Compile for this CPU (-march=native); results may then differ across machines" OFF)
 option(LRWALK_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
@@ -76,9 +76,22 @@ target_link_libraries(lrwalk PRIVATE lrwalk_lib CLI11::CLI11)
 add_subdirectory(python)
 
 # ---- tests and benchmarks -----------------------------------------------------------------------
+# Optional: skipped with a message when their package is missing (scripts/lrwalk installs only
+# what the binary needs; scripts/setup.sh --tests the rest).
+function(lrwalk_optional_package option package)
+  if(${option})
+    find_package(${package} QUIET)
+    if(NOT ${package}_FOUND)
+      message(STATUS "lrwalk: ${package} not found; ${option} is off (scripts/setup.sh --tests)")
+      set(${option} OFF PARENT_SCOPE)
+    endif()
+  endif()
+endfunction()
+lrwalk_optional_package(LRWALK_BUILD_TESTS GTest)
+lrwalk_optional_package(LRWALK_BUILD_BENCHMARKS benchmark)
+
 if(LRWALK_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE LRWALK_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
   add_executable(lrwalk_tests ${LRWALK_TEST_SOURCES})
@@ -89,7 +102,6 @@ if(LRWALK_BUILD_TESTS)
 endif()
 
 if(LRWALK_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
   file(GLOB LRWALK_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/bench/*.cpp)
   add_executable(lrwalk_bench ${LRWALK_BENCH_SOURCES})
   target_link_libraries(lrwalk_bench PRIVATE lrwalk_lib benchmark::benchmark)

@@ -3,6 +3,11 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${LRWALK_BUILD_DIR:-$here/build}
+# the tests' own dependencies first (GoogleTest, Google Benchmark, the .venv with nanobind,
+# Chromium): scripts/lrwalk installs only what the binary needs, so a build it configured is
+# configured again here to find them
+"$here/scripts/setup.sh" --tests
+if [ -f "$build/build.ninja" ]; then cmake "$build" > /dev/null; fi
 "$here/scripts/build.sh"
 cd "$build"
 ctest --output-on-failure -j "$(nproc)" --timeout 600
@@ -19,9 +24,8 @@ if [ "${CI:-}" = "true" ]; then
 fi
 
 # Python analysis tests (scripts/lrwalk_analysis, tests/python) in the project's .venv, which
-# setup.sh makes from scripts/requirements.txt (with Chromium for the viewer's browser test).
-# pytest's exit code 5 (no test collected) counts as a failure.
-"$here/scripts/setup.sh"
+# setup.sh --tests made from scripts/requirements.txt (with Chromium for the viewer's browser
+# test). pytest's exit code 5 (no test collected) counts as a failure.
 rc=0
 "$here/.venv/bin/python" -m pytest -p no:cacheprovider -q "$here/tests/python" || rc=$?
 if [ "$rc" -eq 5 ]; then
