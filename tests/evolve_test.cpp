@@ -274,6 +274,7 @@ TEST(Operators, MutationNeverTouchesMaskedWeightsAndHasSdSigmaTimesAlpha) {
   const Genotype base = lpd_with_alphas(alpha);
   StrategyConfig cfg;
   cfg.sigma = 0.05;
+  cfg.alpha_mutation = AlphaMutation::lognormal;
   cfg.alpha_tau = 0.0;  // learning rates held fixed: sd must be sigma * alpha_n exactly
   const int draws = 3000;
   std::vector<double> sum(kNets, 0.0), sum2(kNets, 0.0), count(kNets, 0.0);
@@ -311,6 +312,7 @@ TEST(Operators, MutationMutatesTheLearningRatesLogNormallyAndThenUsesThem) {
   const Genotype base = lpd_with_alphas(alpha);
   StrategyConfig cfg;
   cfg.sigma = 0.05;
+  cfg.alpha_mutation = AlphaMutation::lognormal;
   cfg.alpha_tau = 0.2;
   double z_sum2 = 0, z_n = 0, log_sum = 0, log_sum2 = 0, log_n = 0;
   for (int r = 0; r < 3000; ++r) {
@@ -342,6 +344,7 @@ TEST(Operators, MutationMutatesTheLearningRatesLogNormallyAndThenUsesThem) {
 TEST(Operators, LearningRatesStayPositiveUnderLargeSteps) {
   Genotype g = lpd_with_alphas({1, 1, 1, 1, 1, 1});
   StrategyConfig cfg;
+  cfg.alpha_mutation = AlphaMutation::lognormal;
   cfg.alpha_tau = 3.0;
   double lo = 1e300, hi = 0;
   for (int r = 0; r < 300; ++r) {
@@ -491,8 +494,8 @@ TEST(PdPopulation, WalkingWeightsArePdControllersWithASetPointInMinusOneToOne) {
           EXPECT_EQ(g.w_init(n, i), 0.0);
           continue;
         }
-        EXPECT_GE(g.w_init(n, i), -1.0);
-        EXPECT_LE(g.w_init(n, i), 1.0);
+        EXPECT_GE(g.w_init(n, i), cfg.init_min);
+        EXPECT_LE(g.w_init(n, i), cfg.init_max);
         init_lo = std::min(init_lo, g.w_init(n, i));
         init_hi = std::max(init_hi, g.w_init(n, i));
       }
@@ -523,8 +526,8 @@ TEST(PdPopulation, WalkingWeightsArePdControllersWithASetPointInMinusOneToOne) {
     EXPECT_GT(set_hi[n], 0.9) << L().networks[n];
     EXPECT_NEAR(set_sum[n] / 150, 0.0, 4 * 0.577 / std::sqrt(150.0)) << L().networks[n];
   }
-  EXPECT_LT(init_lo, -0.95);
-  EXPECT_GT(init_hi, 0.95);
+  EXPECT_LT(init_lo, cfg.init_min + 0.05 * (cfg.init_max - cfg.init_min));  // the whole range
+  EXPECT_GT(init_hi, cfg.init_max - 0.05 * (cfg.init_max - cfg.init_min));
   EXPECT_LT(t_lo, 0.1);
   EXPECT_GT(t_hi, 1.9);
   EXPECT_LT(a_lo, cfg.alpha_min + 0.02);

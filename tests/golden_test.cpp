@@ -30,10 +30,15 @@ void expect_golden(const trial::TrialOutcome& o, const Golden& g, int i) {
 
 const std::string kRoot = LRWALK_SOURCE_DIR;
 
-// lrwalk eval docs/results/paper_lpd_winner_seed1.yaml -n 6 --seed 5 (trials 0, 1, 2)
+// lrwalk eval docs/results/paper_lpd_winner_seed1.yaml -n 6 --seed 5 --set model.hip_limit.kp=100
+//   --set model.hip_limit.kd=5 (and knee 300/15, ankle 5/0.25) (trials 0, 1, 2): the session-1
+// winner, evolved and pinned with Table 2's joint-limit gains as printed
 TEST(Golden, PaperLpdWinnerOnPaperTerrain) {
   const auto g = control::load_genotype(kRoot + "/docs/results/paper_lpd_winner_seed1.yaml");
-  const auto out = trial::evaluate_on_terrains(g, trial::TrialConfig{}, 5, 3, 2);
+  const auto cfg = trial::load_trial_config(
+      "", {"model.hip_limit.kp=100", "model.hip_limit.kd=5", "model.knee_limit.kp=300",
+           "model.knee_limit.kd=15", "model.ankle_limit.kp=5", "model.ankle_limit.kd=0.25"});
+  const auto out = trial::evaluate_on_terrains(g, cfg, 5, 3, 2);
   const Golden golden[] = {
       {8.202721671822905, 1175.102806958274, 5.454400000002662, trial::EndReason::flight},
       {17.390012786450118, 2048.8222765586384, 9.785200000003872, trial::EndReason::flight},

@@ -5,34 +5,49 @@
 # generations) -> post-pruning (200 generations on the reduced masks). Each stage ends with the
 # paper's tournament: the elites of its last 50 generations on 20 new terrains, the winner on 1000.
 # The paper ran 50 such runs: set `runs: 50` (each gets its own directory and seed).
+#
+# Where the paper can be read more than one way, this config states the reading that
+# docs/REPRODUCTION.md found to reproduce it (each key's old value gives the old behaviour):
+# - joint limits 10x Table 2's gains, so that the knee overshoots its limit by < 1 deg "typically"
+#   (Section 2.3) instead of the 8-22 deg Table 2's numbers allow under walking loads;
+# - gait-initiation weights in [-0.01, 0.01] (units of output_scale = 100 N m): the paper's
+#   [-1, 1] read in N m per normalised input;
+# - learning rates mutated like every other gene (additive Gaussian, kept > 0), and reset to 1
+#   at the FIL bootstrap instead of inheriting the LPD winner's.
 seed: 1
 runs: 1
 threads: 0
+pd_population: {init_min: -0.01, init_max: 0.01}
 trial:
   terrain: {preset: paper2d}
   time_cap: 120              # s; ours (the paper gives only the torque budget)
+  model:
+    hip_limit:   {kp: 1000, kd: 50}     # N m/rad, N m s/rad (Table 2: 100, 5)
+    knee_limit:  {kp: 3000, kd: 150}    # (Table 2: 300, 15)
+    ankle_limit: {kp: 50, kd: 2.5}      # (Table 2: 5, 0.25)
 stages:
   - name: lpd
     mask: lpd
     init: pd
     generations: 500
     torque_budget: 3000
-    strategy: {sigma: 0.05}
+    strategy: {sigma: 0.05, alpha_mutation: additive}
   - name: fil
     mask: fil
     init: bootstrap
     bootstrap_sigma: 0.05
+    bootstrap_learning_rate: 1
     generations: 3000
     torque_budget: 1000
-    strategy: {sigma: 0.005}
+    strategy: {sigma: 0.005, alpha_mutation: additive}
   - name: prune
     init: carry
     generations: 5000          # upper bound; the stop rule ends it (paper: 353-854)
     torque_budget: 1000
-    strategy: {sigma: 0.005}
+    strategy: {sigma: 0.005, alpha_mutation: additive}
     prune: {every: 10, recent: 10, reference: 50, stop_ratio: 0.9}
   - name: post_prune
     init: carry
     generations: 200
     torque_budget: 1000
-    strategy: {sigma: 0.005}
+    strategy: {sigma: 0.005, alpha_mutation: additive}

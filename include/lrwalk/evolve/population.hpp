@@ -17,7 +17,10 @@ struct PdPopulationConfig {
   std::vector<double> kp_Nm_per_rad = {300, 100, 300, 10, 300, 20};
   std::vector<double> kd_Nms_per_rad = {15, 0, 15, 0, 0, 1};
   double set_min_rad = -1.0, set_max_rad = 1.0;
-  double init_min = -1.0, init_max = 1.0;
+  /// The paper's "[-1, 1]" read in N m per normalised input: with outputs in units of
+  /// output_scale = 100 N m that is [-0.01, 0.01] (docs/REPRODUCTION.md; [-1, 1] here gave
+  /// initiation torques of up to 300 N m and stalled seeds)
+  double init_min = -0.01, init_max = 0.01;
   double alpha_min = 0.8, alpha_max = 1.2;
   template <class V>
   void visit(V& v) {

@@ -38,7 +38,7 @@ struct StrategyConfig {
   double p_crossover = 0.25;      ///< crossover only
   double p_mutation = 0.25;       ///< mutation only (the rest: crossover then mutation)
   double sigma = 0.05;            ///< mutation size (0.05 LPD, 0.005 FIL/SIL/RSIL)
-  AlphaMutation alpha_mutation = AlphaMutation::lognormal;
+  AlphaMutation alpha_mutation = AlphaMutation::additive;
   double alpha_tau = 0.1;         ///< log-normal step of the learning rates: a *= exp(tau N(0,1))
   double t_init_sigma_s = 0.05;   ///< mutation size of t_init (s), reflected into [0, 2]
   template <class V>

@@ -98,9 +98,12 @@ struct Human2dParams {
   SegmentParams shank{3.26, 0.430, 0.186, 0.055};
   FootParams foot;
   double gravity_mps2 = 9.81;
-  JointLimitParams hip_limit{-std::numbers::pi / 3, std::numbers::pi / 3, 100, 5};
-  JointLimitParams knee_limit{-std::numbers::pi / 2, 0, 300, 15};
-  JointLimitParams ankle_limit{-std::numbers::pi / 4, std::numbers::pi / 4, 5, 0.25};
+  // Table 2's angles; its P and D gains times 10 (docs/REPRODUCTION.md: with Table 2's numbers
+  // in N m/rad the knee sinks 8-22 deg into its limit under walking loads, where the paper
+  // reports "typically < 1 deg overshoot"; configs/models/human2d_table2_limits.yaml has them)
+  JointLimitParams hip_limit{-std::numbers::pi / 3, std::numbers::pi / 3, 1000, 50};
+  JointLimitParams knee_limit{-std::numbers::pi / 2, 0, 3000, 150};
+  JointLimitParams ankle_limit{-std::numbers::pi / 4, std::numbers::pi / 4, 50, 2.5};
   ContactParams contact;
   template <class V>
   void visit(V& v) {
