@@ -1,7 +1,9 @@
 # Quickstart: the paper's LPD stage, short. From the paper's PD-initialised population (no
 # hand-tuned walker), evolve local PD controllers that walk over the paper's rough terrain.
 # scripts/lrwalk evolve configs/quickstart.yaml
-seed: 1
+# Seed 2: with the default (10x Table 2) joint limits walking evolves within 30-60 generations on
+# about two seeds in three (docs/REPRODUCTION.md, E5); seed 1 is one where it does not.
+seed: 2
 threads: 0                     # all cores
 trial:
   terrain: {preset: paper2d}

@@ -32,6 +32,12 @@ TEST(ShippedConfigs, Paper2dPipelineHasThePapersStages) {
   EXPECT_EQ(c.stages[1].init, StageInit::bootstrap);
   EXPECT_EQ(c.stages[1].torque_budget_Nms, 1000);
   EXPECT_EQ(c.stages[1].strategy.sigma, 0.005);
+  // the readings of docs/REPRODUCTION.md: alpha reset to 1 at the FIL bootstrap, additive alpha,
+  // the default (10x Table 2) limits
+  EXPECT_EQ(c.stages[1].bootstrap_learning_rate, 1.0);
+  for (const auto& s : c.stages) EXPECT_EQ(s.strategy.alpha_mutation, AlphaMutation::additive);
+  EXPECT_EQ(c.trial.model.knee_limit.kp_Nm_per_rad, model2d::Human2dParams{}.knee_limit.kp_Nm_per_rad);
+  EXPECT_EQ(c.trial.model.hip_limit.kd_Nms_per_rad, model2d::Human2dParams{}.hip_limit.kd_Nms_per_rad);
   ASSERT_TRUE(c.stages[2].prune.has_value());
   EXPECT_EQ(c.stages[2].prune->every, 10);
   EXPECT_EQ(c.stages[2].prune->stop_ratio, 0.9);
