@@ -1,0 +1,85 @@
+// Trial2dStepper: driven by the controller's torques it is run_trial, bit for bit (with a sink);
+// driven by outside torques it keeps the trial's accounting and rules, and an ended trial stays
+// ended.
+#include "lrwalk/trial/stepper.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/trial/evaluate.hpp"
+
+namespace lrwalk::trial {
+namespace {
+
+using namespace model2d;
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// records every step's hip x
+struct HipSink final : KinematicsSink {
+  std::vector<double> x;
+  void record(const KinematicsSample& s) override { x.push_back(s.hip_x_m); }
+};
+
+TEST(Trial2dStepper, DrivenByTheControllerItIsRunTrial) {
+  const auto g = control::load_genotype(std::string(LRWALK_SOURCE_DIR) +
+                                        "/docs/results/paper_lpd_winner_seed1.yaml");
+  TrialConfig cfg;
+  cfg.torque_budget_Nms = 300;
+  const Model2d model = make_model(cfg.model);
+  const terrain::Profile ground = trial_terrain(trial_terrain_params(cfg), 3, 1);
+  const control::LinearReactiveController controller(g);
+  HipSink by_trial, by_hand;
+  const TrialOutcome expected = run_trial(model, controller, ground, cfg, &by_trial);
+
+  Trial2dStepper stepper(model, ground, cfg, &by_hand);
+  std::array<double, kNumNetworks2d> tau_net{};
+  long long steps = 0;
+  while (stepper.begin_step()) {
+    controller.compute(stepper.time_s(), stepper.raw_sensors(), tau_net);
+    ++steps;
+    if (stepper.advance(joint_torques(tau_net, stepper.roles())) != EndReason::none) break;
+  }
+  const TrialOutcome got = stepper.outcome();
+  EXPECT_TRUE(stepper.ended());
+  EXPECT_EQ(got.reason, expected.reason);
+  EXPECT_TRUE(same_bits(got.fitness_m, expected.fitness_m));
+  EXPECT_TRUE(same_bits(got.torque_cost_Nms, expected.torque_cost_Nms));
+  EXPECT_TRUE(same_bits(got.positive_work_J, expected.positive_work_J));
+  EXPECT_EQ(by_hand.x, by_trial.x);
+  EXPECT_EQ(static_cast<long long>(by_hand.x.size()), steps);
+  EXPECT_GT(got.fitness_m, 0.3);  // it walked (0.5 m on 300 N m s): not an empty equality
+}
+
+TEST(Trial2dStepper, OutsideTorquesAreAccountedAndAnEndedTrialStaysEnded) {
+  TrialConfig cfg;
+  cfg.torque_budget_Nms = 1.0;
+  const Model2d model = make_model(cfg.model);
+  const terrain::Profile ground = trial_terrain(trial_terrain_params(cfg), 1, 0);
+  Trial2dStepper stepper(model, ground, cfg);
+  const Joint6 tau = (Joint6() << 5, -5, 0, 0, 0, 0).finished();  // 10 N m in all
+  long long steps = 0;
+  EndReason end = EndReason::none;
+  while (end == EndReason::none && stepper.begin_step()) {
+    end = stepper.advance(tau);
+    ++steps;
+  }
+  // 10 N m for 1 N m s: the budget is spent after 0.1 s (500 steps of 0.2 ms), unless a fall
+  // came first
+  ASSERT_TRUE(stepper.ended());
+  if (end == EndReason::budget) EXPECT_EQ(steps, 500);
+  EXPECT_NEAR(stepper.torque_cost_Nms(), 10.0 * cfg.integrator.dt_s * static_cast<double>(steps),
+              1e-9);
+  const TrialOutcome before = stepper.outcome();
+  EXPECT_FALSE(stepper.begin_step());
+  EXPECT_EQ(stepper.advance(tau), stepper.reason());
+  EXPECT_TRUE(same_bits(stepper.outcome().torque_cost_Nms, before.torque_cost_Nms));
+  EXPECT_EQ(stepper.time_s(), before.sim_time_s);
+}
+
+}  // namespace
+}  // namespace lrwalk::trial
