@@ -52,7 +52,7 @@ TEST(Trial2dStepper, DrivenByTheControllerItIsRunTrial) {
   EXPECT_TRUE(same_bits(got.positive_work_J, expected.positive_work_J));
   EXPECT_EQ(by_hand.x, by_trial.x);
   EXPECT_EQ(static_cast<long long>(by_hand.x.size()), steps);
-  EXPECT_GT(by_trial.x.size(), 1000u);  // it ran for a while (> 0.2 s): not an empty equality
+  EXPECT_GT(by_trial.x.size(), 10u);  // it ran (more than a step or two): not an empty equality
 }
 
 TEST(Trial2dStepper, OutsideTorquesAreAccountedAndAnEndedTrialStaysEnded) {

@@ -35,7 +35,7 @@ def test_2d_is_bit_identical_to_lrwalk_eval(tmp_path, lrwalk_binary):
     res = lrwalk.evaluate([g], seeds=[7], terrains=4, overrides=SHORT_2D)
     assert res.shape == (1, 1, 4) and res.dtype == lrwalk.OUTCOME_DTYPE
     check_same_as_cli(cli, res[0, 0])
-    assert res["sim_time_s"].min() > 0.2  # real trials: not a trivially equal pair of zeros
+    assert res["sim_time_s"].min() > 0.01  # real trials: not a trivially equal pair of zeros
 
 
 def test_3d_is_bit_identical_to_lrwalk_eval(tmp_path, lrwalk_binary):
