@@ -7,7 +7,9 @@ import time
 import numpy as np
 import pytest
 
-from pyapi import FLAME, LPD_WINNER, TRIAL_3D, cli_eval, import_lrwalk, same_bits
+from pyapi import FLAME, GENOTYPES, LPD_WINNER, TRIAL_3D, cli_eval, import_lrwalk, same_bits
+
+STAND = GENOTYPES / "stand_lpd.yaml"
 
 lrwalk = import_lrwalk()
 
@@ -96,7 +98,9 @@ def test_simulate_3d_bodies():
 
 
 def test_the_gil_is_released_while_trials_run():
-    g = lrwalk.Genotype.load(LPD_WINNER)
+    # the PD standing controller on flat ground for 1 s each: trials of a known length
+    g = lrwalk.Genotype.load(STAND)
+    standing = ["terrain.preset=flat", "stall.window=0", "time_cap=1"]
     ticks = []
     stop = threading.Event()
 
@@ -109,11 +113,12 @@ def test_the_gil_is_released_while_trials_run():
     t.start()
     try:
         start = time.perf_counter()
-        lrwalk.evaluate(g, seeds=1, terrains=4, threads=1)
+        res = lrwalk.evaluate(g, seeds=1, terrains=20, overrides=standing, threads=1)
         end = time.perf_counter()
     finally:
         stop.set()
         t.join()
+    assert (res["end_reason"] == "time_cap").all()
     during = [x for x in ticks if start < x < end]
     # with the GIL held by the call, the other thread could not run at all while it lasted
     assert len(during) >= 5, f"{len(during)} ticks in {end - start:.3f} s"
