@@ -46,6 +46,25 @@ TEST(Golden, PaperLpdWinnerOnPaperTerrain) {
   for (int i = 0; i < 3; ++i) expect_golden(out[static_cast<std::size_t>(i)], golden[i], i);
 }
 
+// lrwalk eval configs/genotypes/paper2d/lpd_seed<S>.yaml -n 3 --seed 5: the shipped LPD winners
+// of the paper pipeline (session 3 defaults: 10x Table 2 limit gains)
+TEST(Golden, ShippedPaper2dLpdWinners) {
+  const Golden seed2[] = {
+      {8.153940185898039, 1014.0360632845188, 5.298800000002333, trial::EndReason::flight},
+      {26.797504606870138, 3000.0048187507255, 15.71599999999005, trial::EndReason::budget},
+      {13.676205867288258, 1614.1261144195137, 8.651600000006514, trial::EndReason::flight}};
+  const Golden seed3[] = {
+      {8.88781493876002, 1074.616477113952, 5.737400000003259, trial::EndReason::hip_low},
+      {27.162749081878445, 3000.015503582087, 15.344799999990915, trial::EndReason::budget},
+      {26.17246795689904, 3000.003869135988, 15.58259999999036, trial::EndReason::budget}};
+  for (const auto& [file, golden] : {std::pair{"lpd_seed2.yaml", seed2}, std::pair{"lpd_seed3.yaml", seed3}}) {
+    SCOPED_TRACE(file);
+    const auto g = control::load_genotype(kRoot + "/configs/genotypes/paper2d/" + file);
+    const auto out = trial::evaluate_on_terrains(g, trial::TrialConfig{}, 5, 3, 2);
+    for (int i = 0; i < 3; ++i) expect_golden(out[static_cast<std::size_t>(i)], golden[i], i);
+  }
+}
+
 // lrwalk eval configs/genotypes/flame_lpd.yaml -c configs/trial/paper3d.yaml -n 3 --seed 5
 //   --set time_cap=8
 TEST(Golden, FlameBootstrapOnSlightlyRoughTerrain) {
