@@ -15,7 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "trial_model.hpp"
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/config.hpp"
 #include "lrwalk/core/error.hpp"
@@ -49,20 +51,15 @@ struct EvalArgs {
 using trial3d::EvalTrial;
 
 EvalTrial load_eval_trial(const EvalArgs& a, const std::string& model) {
-  return trial3d::load_eval_trial(model, a.config, a.overrides);
+  // a trial config of the other model is reported as such
+  return load_trial_config_of_model(model, a.config, a.overrides, a.genotype, [&] {
+    return trial3d::load_eval_trial(model, a.config, a.overrides);
+  });
 }
 
 // MPI: what every rank of the session builds from its own reading of the command line
 parallel::mpi::SessionSetup mpi_session(const EvalArgs& a, const EvalTrial& t) {
   return {t.runner, "eval\n" + t.model + "\n" + t.resolved, a.threads};
-}
-
-// the directory of an output file must exist (checked before anything runs or is written)
-void check_output_dir(const std::string& path, const char* flag) {
-  const auto dir = std::filesystem::path(path).parent_path();
-  std::error_code ec;
-  if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
-    throw InputError(flag, 0, "", "a file in an existing directory", "'" + path + "'");
 }
 
 // K.csv -> K.terrain.csv (K -> K.terrain.csv without the extension)
@@ -105,8 +102,8 @@ int run_eval(const EvalArgs& a) {
     throw InputError("--kinematics-trial", 0, "",
                      "a trial index in [0, " + std::to_string(a.terrains - 1) + "]",
                      std::to_string(a.kinematics_trial));
-  check_output_dir(a.out, "--out");
-  if (want_kinematics) check_output_dir(a.kinematics, "--kinematics");
+  check_output_file(a.out, "--out");
+  if (want_kinematics) check_output_file(a.kinematics, "--kinematics");
 
   // the trials
   const auto t0 = std::chrono::steady_clock::now();
@@ -208,23 +205,23 @@ void register_eval(CLI::App& app, Command& cmd) {
                   "configs/trial/paper2d_lpd.yaml (default: paper2d terrain, budget 3000 N m s), "
                   "3D e.g. configs/trial/paper3d.yaml (default: slightly_rough, 1000 N m s)")
       ->check(CLI::ExistingFile);
-  sub->add_option("--terrains,-n", args->terrains, "number of trials (terrains)")
-      ->required()
-      ->check(CLI::Range(1, 100000000));
-  sub->add_option("--seed", args->seed, "run seed: trial i uses terrain stream {seed, i}")
+  add_trials_option(*sub, "--terrains,-n", args->terrains, "number of trials (terrains)")
       ->required();
-  sub->add_option("--threads,-j", args->threads,
-                  "OpenMP threads (0: all, or OMP_NUM_THREADS); results do not depend on it")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 4096));
+  add_seed_option(*sub, "--seed", args->seed, "run seed: trial i uses terrain stream {seed, i}")
+      ->required();
+  add_threads_option(*sub, args->threads,
+                     "OpenMP threads (0: all, or OMP_NUM_THREADS); results do not depend on it")
+      ->capture_default_str();
   sub->add_option("--set", args->overrides,
                   "override a config key, e.g. --set torque_budget=1000 (repeatable)");
   sub->add_option("--out,-o", args->out, "per-trial CSV to write")->capture_default_str();
   sub->add_option("--kinematics", args->kinematics,
                   "write one trial's kinematics here (CSV) and its terrain beside it "
                   "(<name>.terrain.csv)");
-  sub->add_option("--kinematics-trial", args->kinematics_trial, "which trial's kinematics")
-      ->capture_default_str();
+  sub->add_option("--kinematics-trial", args->kinematics_trial,
+                  "which trial's kinematics, in [0, --terrains - 1]")
+      ->capture_default_str()
+      ->check(CLI::Range(0, kMaxTrials - 1));
   sub->add_option("--kinematics-every", args->kinematics_every,
                   "write every n-th step (2D 0.2 ms: 10 is 500 Hz; 3D 1 ms: 10 is 100 Hz)")
       ->capture_default_str()

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -13,7 +14,9 @@
 #include <fstream>
 #include <iostream>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "lrwalk/core/io.hpp"
 #include "lrwalk/core/config.hpp"
 #include "lrwalk/evolve/experiment.hpp"
 #include "lrwalk/parallel/mpi_cli.hpp"
@@ -142,17 +145,58 @@ std::vector<std::uint64_t> run_seeds(const evolve::ExperimentConfig& c) {
   return s;
 }
 
+// --resume continues the run exactly as configured: of the --set overrides only `threads`, which
+// no result depends on, may change (as -j would); any other is refused, never ignored.
+int resume_threads(const EvolveArgs& a) {
+  int threads = a.threads;
+  for (const auto& o : a.overrides) {
+    const auto eq = o.find('=');
+    const std::string key = o.substr(0, eq);
+    int n = -1;
+    const char* end = o.data() + o.size();
+    const auto r = eq == std::string::npos ? std::from_chars_result{end, std::errc::invalid_argument}
+                                           : std::from_chars(o.data() + eq + 1, end, n);
+    if (key != "threads")
+      throw InputError("--set " + o, 0, key,
+                       "with --resume only threads=N (the results do not depend on it); the "
+                       "rest of a run's config cannot change mid-run: start a new run with "
+                       "`lrwalk evolve CONFIG --set ...`",
+                       "an override of '" + key + "'");
+    if (r.ec != std::errc() || r.ptr != end || n < 0 || n > kMaxThreads)
+      throw InputError("--set " + o, 0, key,
+                       "a thread count in [0, " + std::to_string(kMaxThreads) + "]",
+                       "'" + o.substr(eq == std::string::npos ? o.size() : eq + 1) + "'");
+    if (threads < 0) threads = n;  // -j wins over --set, as for a new run
+  }
+  return threads;
+}
+
 int run_evolve(const EvolveArgs& a) {
   if (parallel::mpi::rank() > 0) return serve_evolve(a);
   std::signal(SIGINT, on_sigint);
   if (!a.resume.empty()) {
+    if (!a.config.empty() || !a.out.empty() || a.force)
+      throw InputError("--resume", 0, "",
+                       "a run directory alone (its config.yaml is the run's config)",
+                       "also " + std::string(!a.config.empty() ? "a CONFIG '" + a.config + "'"
+                                             : !a.out.empty()  ? "--out"
+                                                               : "--force"));
+    const int threads = resume_threads(a);
     // a run directory, or an experiment directory holding seed_* run directories
     std::vector<fs::path> dirs;
     if (fs::exists(fs::path(a.resume) / "checkpoint.yaml")) dirs.push_back(a.resume);
     else if (fs::is_directory(a.resume))
       for (const auto& e : fs::directory_iterator(a.resume))
         if (fs::exists(e.path() / "checkpoint.yaml")) dirs.push_back(e.path());
-    if (dirs.empty()) throw InputError(a.resume + ": no checkpoint.yaml to resume from");
+    if (dirs.empty() && fs::exists(fs::path(a.resume) / "config.yaml"))
+      // the first checkpoint is written once the first population exists: nothing is lost
+      throw InputError(a.resume + ": the run was stopped before its first checkpoint, so there "
+                       "is nothing to resume; start it again with `lrwalk evolve CONFIG --out " +
+                       a.resume + " --force` (its config is " +
+                       (fs::path(a.resume) / "config.yaml").string() + ")");
+    if (dirs.empty())
+      throw InputError(a.resume + ": no checkpoint.yaml to resume from (not a run directory of "
+                       "lrwalk evolve, nor a directory of such runs)");
     std::sort(dirs.begin(), dirs.end());
     for (const auto& d : dirs) {
       const auto cfg = evolve::load_experiment_config((d / "config.yaml").string());
@@ -160,9 +204,17 @@ int run_evolve(const EvolveArgs& a) {
       std::string first;
       std::getline(in, first);  // "# resolved config ...; run seed N"
       const auto pos = first.rfind("run seed ");
-      if (pos == std::string::npos) throw InputError((d / "config.yaml").string() + ": no run seed line");
-      const std::uint64_t seed = std::stoull(first.substr(pos + 9));
-      const int rc = run_dir_experiment(cfg, seed, d, a.threads, true, a.mpi);
+      std::uint64_t seed = 0;
+      const char* end = first.data() + first.size();
+      const auto r = pos == std::string::npos
+                         ? std::from_chars_result{end, std::errc::invalid_argument}
+                         : std::from_chars(first.data() + pos + 9, end, seed);
+      if (r.ec != std::errc() || r.ptr != end)
+        throw InputError((d / "config.yaml").string(), 1, "",
+                         "a first line '# resolved config ...; run seed N' (written by lrwalk "
+                         "evolve)",
+                         "'" + first + "'");
+      const int rc = run_dir_experiment(cfg, seed, d, threads, true, a.mpi);
       if (rc) return rc;
     }
     return 0;
@@ -170,6 +222,8 @@ int run_evolve(const EvolveArgs& a) {
   if (a.config.empty()) throw InputError("evolve: give a CONFIG or --resume RUN_DIR");
   const auto cfg = evolve::load_experiment_config(a.config, a.overrides);
   const fs::path out = a.out.empty() ? fs::path("runs") / fs::path(a.config).stem() : fs::path(a.out);
+  check_output_directory(out.string(), a.out.empty() ? "the run directory (default of --out)"
+                                                     : "--out");
   const auto seeds = run_seeds(cfg);
   for (std::uint64_t seed : seeds) {
     const fs::path dir = seeds.size() == 1 ? out : out / ("seed_" + std::to_string(seed));
@@ -251,13 +305,15 @@ void register_evolve(CLI::App& app, Command& cmd) {
   CLI::App* sub = app.add_subcommand(
       "evolve", "Evolve controllers through the staged pipeline of a config (LPD -> FIL -> prune "
                 "-> post-prune), with tournaments; checkpoints every generation");
-  sub->add_option("config", a->config, "experiment config (YAML), e.g. configs/quickstart.yaml");
+  sub->add_option("config", a->config, "experiment config (YAML), e.g. configs/quickstart.yaml")
+      ->check(CLI::ExistingFile);
   sub->add_option("--resume", a->resume, "continue the run(s) in this directory")
       ->check(CLI::ExistingDirectory);
   sub->add_option("--set", a->overrides, "override a config key, e.g. --set stages[0].generations=50 "
-                                         "or --set seed=7 (repeatable)");
+                                         "or --set seed=7 (repeatable; with --resume only "
+                                         "threads=N)");
   sub->add_option("--out,-o", a->out, "run directory (default runs/<config name>)");
-  sub->add_option("--threads,-j", a->threads, "threads (default: config's threads; 0 = all cores)");
+  add_threads_option(*sub, a->threads, "threads (default: config's threads; 0 = all cores)");
   sub->add_flag("--force", a->force, "overwrite an existing run directory");
   parallel::mpi::add_cli_options(*sub, a->mpi);
   sub->callback([&cmd, a] { cmd.run = [a] { return run_evolve(*a); }; });
@@ -270,12 +326,14 @@ void register_evolve(CLI::App& app, Command& cmd) {
   ts->add_option("run_dir", t->run_dir, "run directory of lrwalk evolve")->required()
       ->check(CLI::ExistingDirectory);
   ts->add_option("--stage", t->stage, "stage name (default: the last)");
-  ts->add_option("--terrains,-n", t->terrains, "terrains the winner is measured on")
+  add_trials_option(*ts, "--terrains,-n", t->terrains, "terrains the winner is measured on (0: none)",
+                    0)
       ->capture_default_str();
-  ts->add_option("--tournament-terrains", t->tournament_terrains,
-                 "terrains every candidate is evaluated on")->capture_default_str();
-  ts->add_option("--seed,-s", t->seed, "seed of the new terrains")->capture_default_str();
-  ts->add_option("--threads,-j", t->threads, "threads (0 = all cores)");
+  add_trials_option(*ts, "--tournament-terrains", t->tournament_terrains,
+                    "terrains every candidate is evaluated on")
+      ->capture_default_str();
+  add_seed_option(*ts, "--seed,-s", t->seed, "seed of the new terrains")->capture_default_str();
+  add_threads_option(*ts, t->threads, "threads (0 = all cores)");
   parallel::mpi::add_cli_options(*ts, t->mpi);
   ts->callback([&cmd, t] { cmd.run = [t] { return run_tournament(*t); }; });
 }

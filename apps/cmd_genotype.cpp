@@ -1,8 +1,12 @@
 // lrwalk calibrate GENOTYPE [--config C] [--seed S] [--max-trials N] [--out G.yaml]
 // lrwalk pd-genotype --kp ... --kd ... --set-point ... [--init-*] [--t-init T] --out G.yaml
 #include <cstdio>
+#include <limits>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "trial_model.hpp"
+#include "lrwalk/core/io.hpp"
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/model2d/sensors.hpp"
 #include "lrwalk/trial/calibrate.hpp"
@@ -20,7 +24,14 @@ struct CalibrateArgs {
 
 int run_calibrate(const CalibrateArgs& a) {
   const control::Genotype g = control::load_genotype(a.genotype);
-  const trial::TrialConfig cfg = trial::load_trial_config(a.config, a.overrides);
+  if (g.layout.model != "2d")
+    throw InputError(a.genotype, 0, "model",
+                     "a 2D genotype (calibrate measures the 2D model's sensor ranges)",
+                     "model " + g.layout.model);
+  const trial::TrialConfig cfg = load_trial_config_of_model(
+      "2d", a.config, a.overrides, a.genotype,
+      [&] { return trial::load_trial_config(a.config, a.overrides); });
+  check_output_file(a.out.empty() ? a.genotype : a.out, a.out.empty() ? "genotype" : "--out");
   const trial::Calibration c = trial::calibrate(g, cfg, a.seed, a.max_trials);
   if (!c.found)
     throw InputError(a.genotype + ": no trial without a fall in " + std::to_string(a.max_trials) +
@@ -57,6 +68,7 @@ int run_pd_genotype(const PdArgs& a) {
   six(a.kp, "kp");
   six(a.kd, "kd");
   six(a.set, "set-point");
+  check_output_file(a.out, "--out");
   const bool init = !a.init_set.empty();
   control::Genotype g = control::Genotype::zeros(l, control::ConnectionMask::lpd(l),
                                                  control::OutputMode::torque, init);
@@ -90,8 +102,8 @@ void register_genotype(CLI::App& app, Command& cmd) {
   cal->add_option("--config,-c", c->config, "trial config (default: built-in)")
       ->check(CLI::ExistingFile);
   cal->add_option("--set", c->overrides, "override a trial config key (repeatable)");
-  cal->add_option("--seed,-s", c->seed, "terrain seed")->capture_default_str();
-  cal->add_option("--max-trials", c->max_trials, "terrains to try for a trial without a fall")
+  add_seed_option(*cal, "--seed,-s", c->seed, "terrain seed")->capture_default_str();
+  add_trials_option(*cal, "--max-trials", c->max_trials, "terrains to try for a trial without a fall")
       ->capture_default_str();
   cal->add_option("--out,-o", c->out, "write here (default: in place)");
   cal->callback([&cmd, c] { cmd.run = [c] { return run_calibrate(*c); }; });
@@ -101,17 +113,25 @@ void register_genotype(CLI::App& app, Command& cmd) {
       "pd-genotype", "Write an LPD genotype equivalent to PD controllers on each network's local "
                      "angle: tau = -(kp (phi - set) + kd phi') (networks: upper_body, inter_leg, "
                      "stance_knee, swing_knee, stance_ankle, swing_ankle)");
-  pd->add_option("--kp", p->kp, "6 gains, N m/rad")->required()->expected(6)->delimiter(',');
-  pd->add_option("--kd", p->kd, "6 gains, N m s/rad")->required()->expected(6)->delimiter(',');
+  // every number finite (gains and set points of any sign)
+  const CLI::Range finite(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+  pd->add_option("--kp", p->kp, "6 gains, N m/rad")->required()->expected(6)->delimiter(',')
+      ->check(finite);
+  pd->add_option("--kd", p->kd, "6 gains, N m s/rad")->required()->expected(6)->delimiter(',')
+      ->check(finite);
   pd->add_option("--set-point", p->set, "6 set points, rad (phi_b, phi_il, knees, ankles)")
-      ->required()->expected(6)->delimiter(',');
+      ->required()->expected(6)->delimiter(',')->check(finite);
   pd->add_option("--init-set-point", p->init_set, "initiation set points (turns on gait initiation)")
-      ->expected(6)->delimiter(',');
-  pd->add_option("--init-kp", p->init_kp, "initiation gains (default: --kp)")->expected(6)->delimiter(',');
-  pd->add_option("--init-kd", p->init_kd, "initiation gains (default: --kd)")->expected(6)->delimiter(',');
-  pd->add_option("--t-init", p->t_init, "initiation time, s in [0, 2]")->capture_default_str();
-  pd->add_option("--output-scale", p->output_scale, "N m per unit of network output")
-      ->capture_default_str();
+      ->expected(6)->delimiter(',')->check(finite);
+  pd->add_option("--init-kp", p->init_kp, "initiation gains (default: --kp)")->expected(6)->delimiter(',')
+      ->check(finite);
+  pd->add_option("--init-kd", p->init_kd, "initiation gains (default: --kd)")->expected(6)->delimiter(',')
+      ->check(finite);
+  pd->add_option("--t-init", p->t_init, "initiation time, s in [0, 2]")->capture_default_str()
+      ->check(CLI::Range(0.0, 2.0));
+  pd->add_option("--output-scale", p->output_scale, "N m per unit of network output, > 0")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber & finite);
   pd->add_option("--out,-o", p->out, "genotype file to write")->required();
   pd->callback([&cmd, p] { cmd.run = [p] { return run_pd_genotype(*p); }; });
 }

@@ -24,6 +24,11 @@ struct RsilArgs {
 
 int run_rsil(const RsilArgs& a) {
   const auto& l = model2d::sensor_layout();
+  if (!a.table.empty() && !a.run_dirs.empty())
+    throw InputError("--table", 0, "", "either run directories or --table FILE",
+                     "both (" + std::to_string(a.run_dirs.size()) + " run directories)");
+  if (!a.out.empty()) check_output_file(a.out, "--out");
+  if (!a.sil3d_out.empty()) check_output_file(a.sil3d_out, "--sil3d");
   evolve::SurvivalTable t;
   std::string source;
   if (!a.table.empty()) {
@@ -76,9 +81,11 @@ void register_rsil(CLI::App& app, Command& cmd) {
   CLI::App* sub = app.add_subcommand(
       "rsil-mask", "Threshold analysis (Section 2.7.5): survival of each connection over pruned runs "
                    "(Table 3) and the reduced mask of those kept in >= threshold of runs");
-  sub->add_option("run_dirs", a->run_dirs, "run directories of lrwalk evolve (pruned runs)");
+  sub->add_option("run_dirs", a->run_dirs, "run directories of lrwalk evolve (pruned runs)")
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--table", a->table, "read frequencies from a YAML table (table3_survival layout) "
-                                       "instead, e.g. docs/paper-results.yaml");
+                                       "instead, e.g. docs/paper-results.yaml")
+      ->check(CLI::ExistingFile);
   sub->add_option("--stage", a->stage, "stage whose winner's mask counts (default: the last)");
   sub->add_option("--threshold", a->threshold, "share of runs a connection must survive in")
       ->check(CLI::Range(0.0, 1.0))

@@ -19,6 +19,7 @@ struct SimulateArgs {
 
 int run_simulate(const SimulateArgs& a) {
   const sim::SimulationConfig cfg = sim::load_simulation_config(a.config, a.overrides);
+  check_output_file(a.out, "--out");
 
   AtomicFile traj(a.out);
   traj.stream() << sim::trajectory_csv_header();

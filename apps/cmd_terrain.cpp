@@ -10,7 +10,9 @@
 #include <string>
 #include <utility>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "lrwalk/core/io.hpp"
 #include "lrwalk/core/error.hpp"
 #include "lrwalk/terrain/generate2d.hpp"
 #include "lrwalk/terrain/generate3d.hpp"
@@ -47,12 +49,8 @@ int run_heightfield(const TerrainOptions& o, const std::string& preset_file) {
   const double step_length_m = checked_step_length(o, terrain::kDefaultStatsStepLength3d_m);
 
   // both output directories before anything is written (no partial set of files)
-  for (const auto& [flag, path] : {std::pair{"--out", o.out}, std::pair{"--image", o.image}}) {
-    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    if (!path.empty() && !dir.empty() && !std::filesystem::is_directory(dir))
-      throw InputError(flag, 0, "", "a file in an existing directory",
-                       "'" + path + "' (no directory '" + dir.string() + "')");
-  }
+  for (const auto& [flag, path] : {std::pair{"--out", o.out}, std::pair{"--image", o.image}})
+    if (!path.empty()) check_output_file(path, flag);
 
   // generate, measure the rough part, write the requested files
   const terrain::Heightfield field = terrain::heightfield_for_seed(params, o.seed);
@@ -137,7 +135,8 @@ void register_terrain(CLI::App& app, Command& cmd) {
                   "Preset name (terrain/<name>.yaml: 2D paper2d, flat; 3D slightly_rough, "
                   "tournament_3d, rough_max) or a path to a .yaml file")
       ->required();
-  sub->add_option("--seed", opts->seed, "Terrain seed (stream Rng(terrain, {seed}))")->required();
+  add_seed_option(*sub, "--seed", opts->seed, "Terrain seed (stream Rng(terrain, {seed}))")
+      ->required();
   sub->add_option("--length", opts->length_m,
                   "Last x of the profile or heightfield, m (overrides the preset's length)");
   sub->add_option("--out", opts->out,

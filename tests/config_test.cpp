@@ -111,6 +111,73 @@ TEST(Config, OverridesApplyAndAreNamedInErrors) {
   EXPECT_NE(error_of("{}", {"inner.bogus=1"}).find("unknown key"), std::string::npos);
 }
 
+TEST(Config, ExactlyOneNonEmptyDocument) {
+  // empty, only comments, a bare '---', and text YAML reads as no value (a leading ',') are errors
+  for (const char* text : {"", "  \n", "# only a comment\n", "---\n", ",", ",\nflag: true\n",
+                           ",\x01\x02garbage"}) {
+    const std::string e = error_of(text);
+    EXPECT_NE(e.find("test.yaml"), std::string::npos) << e;
+    EXPECT_NE(e.find("expected a YAML document"), std::string::npos) << "'" << text << "': " << e;
+  }
+  for (const char* text : {"flag: true\n---\nflag: false\n", "flag: true\n...\nname: y\n",
+                           "flag: true\n--- \n"}) {
+    const std::string e = error_of(text);
+    EXPECT_NE(e.find("exactly one YAML document"), std::string::npos) << e;
+  }
+  EXPECT_EQ(error_of("flag: true\n...\n"), "");  // an explicit end is one document
+}
+
+TEST(Config, DuplicateKeysAtAnyDepthAreLocated) {
+  std::string e = error_of("flag: true\nname: a\nflag: false\n");
+  EXPECT_NE(e.find("test.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'flag'"), std::string::npos) << e;
+  EXPECT_NE(e.find("first given at line 1"), std::string::npos) << e;
+  e = error_of("inner:\n  dt: 0.1\n  count: 2\n  dt: 0.2\n");
+  EXPECT_NE(e.find("test.yaml:4"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'inner.dt'"), std::string::npos) << e;
+  e = error_of("inner: {count: 2, count: 3}\n");
+  EXPECT_NE(e.find("key 'inner.count'"), std::string::npos) << e;
+  e = error_of("stages:\n  - {a: 1}\n  - {b: 1, b: 2}\n");
+  EXPECT_NE(e.find("key 'stages[1].b'"), std::string::npos) << e;
+  // the same key in two different maps is fine
+  EXPECT_EQ(error_of("inner: {count: 2}\nflag: true\nxyz: [1, 2, 3]\n"), "");
+}
+
+TEST(Config, KeysMustBePlainScalars) {
+  for (const char* text : {"? [a, b]\n: 1\n", "? {a: 1}\n: 1\n", "flag: &f true\n*f : 1\n"}) {
+    const std::string e = error_of(text);
+    EXPECT_NE(e.find("a plain key"), std::string::npos) << text << ": " << e;
+  }
+}
+
+TEST(Config, AliasesAreReadButAnAliasBombIsRefused) {
+  // an ordinary alias works
+  const Outer o = read_config<Outer>(parse_yaml_text("name: &n abc\ninner: {count: 2}\n", "t"));
+  EXPECT_EQ(o.name, "abc");
+  // nine levels of ten aliases stand for 10^9 values
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k <= 9; ++k) {
+    bomb += "a" + std::to_string(k) + ": &a" + std::to_string(k) + " [";
+    for (int j = 0; j < 10; ++j) bomb += (j ? ", *a" : "*a") + std::to_string(k - 1);
+    bomb += "]\n";
+  }
+  const std::string e = error_of(bomb);
+  EXPECT_NE(e.find("at most 1000000 values"), std::string::npos) << e;
+}
+
+TEST(Config, SetValueMustBeOneValue) {
+  for (const char* o : {"name=", "name=  ", "name=,", "name=a: 1\n---\nb: 2", "inner={count: 1, count: 2}"}) {
+    const std::string e = error_of("{}", {o});
+    EXPECT_NE(e.find("--set"), std::string::npos) << o << ": " << e;
+    EXPECT_NE(e.find("one YAML value"), std::string::npos) << o << ": " << e;
+  }
+  // an explicit null unsets (the default applies)
+  EXPECT_EQ(error_of("name: y\n", {"name=~"}), "");
+  YamlDoc doc = parse_yaml_text("name: y\n", "t");
+  apply_override(doc, "name=null");
+  EXPECT_EQ(read_config<Outer>(doc).name, "x");
+}
+
 TEST(Config, WriteThenReadRoundTrips) {
   Outer o;
   o.inner.dt_s = 1.0 / 3.0;

@@ -24,6 +24,7 @@
 #include "lrwalk/control/controller.hpp"
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/error.hpp"
+#include "lrwalk/core/io.hpp"
 #include "lrwalk/core/rng.hpp"
 #include "lrwalk/evolve/experiment.hpp"
 #include "lrwalk/evolve/population.hpp"
@@ -1056,6 +1057,112 @@ TEST(EvolveRun, CheckpointOfADifferentConfigIsRefused) {
   expect_same_outputs(reference_run(), dir);
 }
 
+// A run stopped in the fil stage (lpd done: best_lpd.yaml, final_lpd.csv), to be resumed.
+fs::path stopped_in_fil(const std::string& name) {
+  static const fs::path stopped = [] {
+    const fs::path d = fresh_dir("stopped_in_fil");
+    RunHooks hooks;
+    hooks.stop_when = [](const GenerationRecord& r) { return r.stage == "fil" && r.stage_generation == 1; };
+    EXPECT_FALSE(run(tiny_config(), d, false, 1, hooks));
+    return d;
+  }();
+  const fs::path dir = fresh_dir(name);
+  fs::copy(stopped, dir);
+  return dir;
+}
+
+// The checkpoint with `edit` applied to its YAML and the checksum made right again (what the
+// checksum cannot catch: an edited or foreign checkpoint).
+void edit_checkpoint(const fs::path& dir, const std::function<void(YAML::Node&)>& edit) {
+  const std::string text = read(dir / "checkpoint.yaml");
+  YAML::Node n = YAML::Load(text.substr(0, text.rfind("checksum: ")));
+  edit(n);
+  YAML::Emitter e;
+  e << n;
+  const std::string body = std::string(e.c_str()) + "\n";
+  std::ofstream(dir / "checkpoint.yaml", std::ios::trunc) << body << "checksum: " << hex(fnv1a(body)) << "\n";
+}
+
+TEST(EvolveRun, ACheckpointIsCheckedAgainstTheConfigAfterItsChecksum) {
+  const ExperimentConfig cfg = tiny_config();
+  struct Case {
+    const char* key;
+    std::function<void(YAML::Node&)> edit;
+  };
+  const std::vector<Case> cases = {
+      {"stage", [](YAML::Node& n) { n["stage"] = -1; }},
+      {"stage", [](YAML::Node& n) { n["stage"] = 9; }},
+      {"stage_generation", [](YAML::Node& n) { n["stage_generation"] = -5; }},
+      {"generation", [](YAML::Node& n) { n["generation"] = -2; }},
+      {"population", [](YAML::Node& n) { n["population"] = YAML::Node(YAML::NodeType::Sequence); }},
+      {"population", [](YAML::Node& n) { n["population"].push_back(n["population"][0]); }},
+      {"winners", [](YAML::Node& n) { n["winners"] = YAML::Node(YAML::NodeType::Map); }},
+      {"winners", [](YAML::Node& n) { n["winners"]["post"] = n["winners"]["lpd"]; }},
+      {"elite_generation", [](YAML::Node& n) { n["elite_generation"].push_back(0); }},
+  };
+  for (const auto& c : cases) {
+    const fs::path dir = stopped_in_fil("semantic");
+    const std::string before = read(dir / "generations.csv");
+    edit_checkpoint(dir, c.edit);
+    const std::string msg = input_error_of([&] { run(cfg, dir, true, 1); });
+    EXPECT_NE(msg.find("checkpoint.yaml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("key '" + std::string(c.key) + "'"), std::string::npos) << c.key << ": " << msg;
+    EXPECT_NE(msg.find("refusing to resume"), std::string::npos) << msg;
+    EXPECT_EQ(read(dir / "generations.csv"), before) << "nothing changed";
+  }
+  // unedited it resumes to the uninterrupted results
+  const fs::path dir = stopped_in_fil("semantic_ok");
+  edit_checkpoint(dir, [](YAML::Node&) {});
+  EXPECT_TRUE(run(cfg, dir, true, 1));
+  expect_same_outputs(reference_run(), dir);
+}
+
+TEST(EvolveRun, ResumeChecksTheRunDirectoryFilesAndRemovesStaleTemporaries) {
+  const ExperimentConfig cfg = tiny_config();
+  // generations.csv deleted, cut short, or without its header
+  for (const std::string how : {"deleted", "short", "header"}) {
+    const fs::path dir = stopped_in_fil("files_" + how);
+    auto rows = lines(dir / "generations.csv");
+    if (how == "deleted") fs::remove(dir / "generations.csv");
+    if (how == "short") rows.resize(2);
+    if (how == "header") rows.erase(rows.begin());
+    if (how != "deleted") {
+      std::ofstream out(dir / "generations.csv", std::ios::trunc);
+      for (const auto& l : rows) out << l << "\n";
+    }
+    const std::string msg = input_error_of([&] { run(cfg, dir, true, 1); });
+    EXPECT_NE(msg.find("generations.csv"), std::string::npos) << how << ": " << msg;
+    EXPECT_NE(msg.find("refusing to resume"), std::string::npos) << how << ": " << msg;
+  }
+  // final_lpd.csv deleted, short, or with a bad field
+  for (const std::string how : {"deleted", "short", "field"}) {
+    const fs::path dir = stopped_in_fil("final_" + how);
+    auto rows = lines(dir / "final_lpd.csv");
+    if (how == "deleted") fs::remove(dir / "final_lpd.csv");
+    if (how == "short") rows.pop_back();
+    if (how == "field") rows[2].replace(rows[2].find(',', rows[2].find(',') + 1) + 1, 1, "x");
+    if (how != "deleted") {
+      std::ofstream out(dir / "final_lpd.csv", std::ios::trunc);
+      for (const auto& l : rows) out << l << "\n";
+    }
+    const std::string msg = input_error_of([&] { run(cfg, dir, true, 1); });
+    EXPECT_NE(msg.find("final_lpd.csv"), std::string::npos) << how << ": " << msg;
+    if (how == "field") {
+      EXPECT_NE(msg.find("final_lpd.csv:3"), std::string::npos) << msg;
+    }
+  }
+  // a temporary file of a process that no longer runs goes; the run resumes as if uninterrupted
+  const fs::path dir = stopped_in_fil("stale_tmp");
+  pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const fs::path stale = dir / ("checkpoint.yaml.tmp." + std::to_string(dead));
+  std::ofstream(stale) << "half a checkpoint";
+  EXPECT_TRUE(run(cfg, dir, true, 1));
+  EXPECT_FALSE(fs::exists(stale));
+  expect_same_outputs(reference_run(), dir);
+}
+
 // The distinct elites of the last stage, from the final checkpoint, by generation.
 std::map<long long, Genotype> last_stage_elites(const fs::path& dir) {
   const YAML::Node ck = YAML::LoadFile((dir / "checkpoint.yaml").string());
@@ -1377,6 +1484,44 @@ TEST(EvolveCli, ABadConfigKeyIsExitCode2WithFileAndLine) {
   // and through --set
   const auto s = lrwalk_cli("evolve " + tiny_path() + " --set 'stages[1].strategy.sigmaa=1' --out " + dir.string());
   EXPECT_EQ(s.exit_code, 2) << s.output;
+}
+
+TEST(EvolveCli, ResumeTakesOnlyTheThreadsOverrideAndSaysWhenThereIsNoCheckpoint) {
+  const fs::path dir = stopped_in_fil("cli_resume_set");
+  auto r = lrwalk_cli("evolve --resume " + dir.string() + " --set seed=4");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--set seed=4"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("only threads"), std::string::npos) << r.output;
+  r = lrwalk_cli("evolve --resume " + dir.string() + " --set threads=-3");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  r = lrwalk_cli("evolve --resume " + dir.string() + " --set threads=2");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  expect_same_outputs(reference_run(), dir);
+  // killed before the first checkpoint
+  fs::remove(dir / "checkpoint.yaml");
+  r = lrwalk_cli("evolve --resume " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("before its first checkpoint"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+}
+
+TEST(EvolveCli, BadOptionsAndOutputPathsAreExitCode2NamingThem) {
+  const fs::path file = scratch() / "a_file";
+  std::ofstream(file) << "x";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"evolve " + tiny_path() + " -j -4", "--threads"},
+      {"evolve " + tiny_path() + " --out " + (file / "run").string(), "a_file"},
+      {"evolve " + scratch().string(), "config"},
+      {"tournament " + reference_run().string() + " --tournament-terrains 0", "--tournament-terrains"},
+      {"tournament " + reference_run().string() + " --tournament-terrains 2000000000", "--tournament-terrains"},
+      {"tournament " + reference_run().string() + " --terrains -1", "--terrains"},
+      {"tournament " + reference_run().string() + " --seed -1", "--seed"},
+  };
+  for (const auto& [args, named] : cases) {
+    const auto r = lrwalk_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(named), std::string::npos) << args << "\n" << r.output;
+  }
 }
 
 }  // namespace

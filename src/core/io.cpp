@@ -4,16 +4,21 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
+
+#include "lrwalk/core/error.hpp"
 
 namespace lrwalk {
 
 AtomicFile::AtomicFile(std::string path)
     : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
   out_.open(tmp_, std::ios::out | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write " + tmp_);
+  if (!out_) throw InputError(path_ + ": cannot write (" + std::strerror(errno) + ")");
 }
 
 AtomicFile::~AtomicFile() {
@@ -25,11 +30,48 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   out_.flush();
-  if (!out_) throw std::runtime_error("error writing " + tmp_);
+  if (!out_) throw InputError(path_ + ": error writing " + tmp_ + " (disk full?)");
   out_.close();
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp_ + " to " + path_);
+    throw InputError(path_ + ": cannot rename " + tmp_ + " into place (" + std::strerror(errno) +
+                     ")");
   committed_ = true;
+}
+
+namespace {
+namespace fs = std::filesystem;
+bool writable_directory(const fs::path& dir) {
+  return ::access(dir.empty() ? "." : dir.c_str(), W_OK | X_OK) == 0;
+}
+}  // namespace
+
+void check_output_file(const std::string& path, const std::string& what) {
+  const auto fail = [&](const std::string& why) {
+    throw InputError(what, 0, "", "a file to write in an existing, writable directory",
+                     "'" + path + "' (" + why + ")");
+  };
+  std::error_code ec;
+  if (path.empty()) fail("an empty path");
+  if (fs::is_directory(path, ec)) fail("a directory");
+  const fs::path dir = fs::path(path).parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    fail(fs::exists(dir, ec) ? "'" + dir.string() + "' is not a directory"
+                             : "no directory '" + dir.string() + "'");
+  if (!writable_directory(dir)) fail("directory '" + dir.string() + "' is not writable");
+}
+
+void check_output_directory(const std::string& path, const std::string& what) {
+  const auto fail = [&](const std::string& why) {
+    throw InputError(what, 0, "", "a directory to write in (existing or to be made)",
+                     "'" + path + "' (" + why + ")");
+  };
+  std::error_code ec;
+  if (path.empty()) fail("an empty path");
+  // the nearest part of the path that exists must be a writable directory
+  fs::path p = fs::path(path).lexically_normal();
+  while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();
+  if (!p.empty() && !fs::is_directory(p, ec)) fail("'" + p.string() + "' is a file");
+  if (!writable_directory(p)) fail("'" + (p.empty() ? "." : p.string()) + "' is not writable");
 }
 
 std::string format_double(double x) {

@@ -1,7 +1,12 @@
 #include "lrwalk/evolve/experiment.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <functional>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -228,6 +233,14 @@ std::string checkpoint_text(const RunState& s, const std::string& config_hash,
   return body + "checksum: " + hex(fnv1a(body)) + "\n";
 }
 
+// A finite number of a checkpoint or a CSV field, else a located InputError.
+double checked_number(const YAML::Node& n, const std::string& file, const std::string& key) {
+  double x = 0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, x) || !std::isfinite(x))
+    throw InputError(file, detail::node_line(n), key, "a finite number", detail::node_text(n));
+  return x;
+}
+
 // The checkpoint belongs to the config when it was written for the same resolved config, or —
 // after an upgrade that added keys with defaults — for the same config.yaml file, unedited, which
 // the caller has checked still resolves to the config it runs (file_matches_config).
@@ -260,9 +273,9 @@ RunState parse_checkpoint(const std::string& path, const std::string& config_has
     s.evaluations = n["evaluations"].as<long long>();
     s.generation_rows = n["generation_rows"].as<long long>();
     s.stage_started = n["stage_started"].as<bool>();
-    for (const auto& x : n["elite_fitness"]) s.elite_fitness.push_back(std::stod(x.as<std::string>()));
+    for (const auto& x : n["elite_fitness"]) s.elite_fitness.push_back(checked_number(x, path, "elite_fitness"));
     for (const auto& x : n["previous_elite_fitness"])
-      s.previous_elite_fitness.push_back(std::stod(x.as<std::string>()));
+      s.previous_elite_fitness.push_back(checked_number(x, path, "previous_elite_fitness"));
     for (const auto& x : n["elite_generation"]) s.elite_generation.push_back(x.as<long long>());
     for (const auto& x : n["elites"]) s.elites.push_back(control::parse_genotype(x.as<std::string>(), path));
     for (const auto& x : n["population"])
@@ -273,11 +286,121 @@ RunState parse_checkpoint(const std::string& path, const std::string& config_has
     // absent in checkpoints written before it was recorded
     if (const YAML::Node wm = n["winner_tournament_mean"]; wm.IsDefined())
       for (auto it = wm.begin(); it != wm.end(); ++it)
-        s.winner_means.emplace(it->first.as<std::string>(), std::stod(it->second.as<std::string>()));
+        s.winner_means.emplace(it->first.as<std::string>(),
+                               checked_number(it->second, path, "winner_tournament_mean"));
   } catch (const YAML::Exception& e) {
     throw InputError(path + ": corrupt checkpoint (" + e.msg + "); refusing to resume");
   }
   return s;
+}
+
+// What the checksum cannot tell: that the state fits the config it runs (a checkpoint edited and
+// re-summed, or written by a different build). Every failure names the checkpoint and the key.
+void check_checkpoint(const RunState& s, const ExperimentConfig& cfg, const std::string& path) {
+  const auto bad = [&](const std::string& key, const std::string& expected,
+                       const std::string& actual) {
+    throw InputError(path, 0, key, expected, actual + "; refusing to resume");
+  };
+  const int stages = static_cast<int>(cfg.stages.size());
+  const int pop_size = cfg.stages[0].strategy.population;
+  const auto& layout = experiment_layout(cfg);
+  if (s.stage < 0 || s.stage > stages)
+    bad("stage", "a stage index in [0, " + std::to_string(stages) + "]", std::to_string(s.stage));
+  if (s.generation < 0) bad("generation", "a run generation >= 0", std::to_string(s.generation));
+  if (s.evaluations < 0) bad("evaluations", ">= 0", std::to_string(s.evaluations));
+  if (s.generation_rows < 0 || s.generation_rows > s.generation)
+    bad("generation_rows", "a row count in [0, generation = " + std::to_string(s.generation) + "]",
+        std::to_string(s.generation_rows));
+  if (s.stage < stages) {
+    const StageConfig& st = cfg.stages[static_cast<std::size_t>(s.stage)];
+    if (s.stage_generation < 0 || s.stage_generation > st.generations)
+      bad("stage_generation",
+          "a generation of stage '" + st.name + "' in [0, " + std::to_string(st.generations) + "]",
+          std::to_string(s.stage_generation));
+    if (s.stage_generation > s.generation)
+      bad("stage_generation", "at most the run generation " + std::to_string(s.generation),
+          std::to_string(s.stage_generation));
+    const bool needs_population = s.stage_started || st.init == StageInit::carry;
+    if (needs_population && static_cast<int>(s.population.size()) != pop_size)
+      bad("population", "the population of " + std::to_string(pop_size) + " genotypes",
+          std::to_string(s.population.size()));
+    if (static_cast<int>(s.elites.size()) > st.tournament.elites)
+      bad("elites", "at most tournament.elites = " + std::to_string(st.tournament.elites),
+          std::to_string(s.elites.size()));
+  }
+  if (!s.population.empty() && static_cast<int>(s.population.size()) != pop_size)
+    bad("population", "the population of " + std::to_string(pop_size) + " genotypes",
+        std::to_string(s.population.size()));
+  if (s.elites.size() != s.elite_generation.size())
+    bad("elite_generation", "one generation per elite (" + std::to_string(s.elites.size()) + ")",
+        std::to_string(s.elite_generation.size()));
+  for (long long g : s.elite_generation)
+    if (g < 0 || g >= s.generation)
+      bad("elite_generation", "generations in [0, " + std::to_string(s.generation) + ")",
+          std::to_string(g));
+  // every genotype of the experiment's model and layout
+  const auto check_layout = [&](const Genotype& g, const std::string& key) {
+    if (g.layout.model != layout.model || g.layout.num_networks() != layout.num_networks() ||
+        g.layout.num_inputs() != layout.num_inputs())
+      bad(key, "genotypes of the experiment's model " + layout.model, "model " + g.layout.model);
+  };
+  for (const auto& g : s.population) check_layout(g, "population");
+  for (const auto& g : s.elites) check_layout(g, "elites");
+  // a winner for every completed stage, and none for another
+  for (int k = 0; k < std::min(s.stage, stages); ++k)
+    if (!s.winners.count(cfg.stages[static_cast<std::size_t>(k)].name))
+      bad("winners", "a winner of every completed stage",
+          "none for stage '" + cfg.stages[static_cast<std::size_t>(k)].name + "'");
+  for (const auto& [name, g] : s.winners) {
+    int k = 0;
+    while (k < stages && cfg.stages[static_cast<std::size_t>(k)].name != name) ++k;
+    if (k >= s.stage)
+      bad("winners", "winners of completed stages only", "one of stage '" + name + "'");
+    check_layout(g, "winners." + name);
+  }
+}
+
+constexpr const char* kFinalCsvFields[] = {
+    "trial", "seed", "fitness_m", "fell", "end_reason", "cmt", "speed_mps", "step_length_m",
+    "double_stance_pct", "heel_strikes", "torque_cost_Nms", "sim_time_s"};
+
+// A run directory's CSV read back on resume: its header must be `header` and it must hold at
+// least `rows` data rows (more are cut back; fewer mean the file was cut or replaced).
+std::vector<std::string> read_run_csv(const fs::path& p, const std::string& header,
+                                      long long rows, const std::string& why) {
+  std::ifstream in(p);
+  if (!in)
+    throw InputError(p.string() + ": missing (" + why + "); the run directory was changed, "
+                     "refusing to resume");
+  std::string line;
+  if (!std::getline(in, line) || line + "\n" != header)
+    throw InputError(p.string(), 1, "", "the header " + header.substr(0, header.size() - 1),
+                     "'" + line + "'; refusing to resume");
+  std::vector<std::string> data;
+  while (static_cast<long long>(data.size()) < rows && std::getline(in, line)) data.push_back(line);
+  if (static_cast<long long>(data.size()) < rows)
+    throw InputError(p.string(), 0, "", std::to_string(rows) + " rows (" + why + ")",
+                     std::to_string(data.size()) + "; the file was cut short, refusing to resume");
+  return data;
+}
+
+// Removes `<name>.tmp.<pid>` files that processes which no longer run left behind (a kill -9
+// during a write); a live process's are left alone.
+void remove_stale_temporaries(const fs::path& dir, const std::function<void(const std::string&)>& say) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    const auto at = n.rfind(".tmp.");
+    if (at == std::string::npos || !e.is_regular_file(ec)) continue;
+    long pid = 0;
+    const char* end = n.data() + n.size();
+    const auto r = std::from_chars(n.data() + at + 5, end, pid);
+    if (r.ec != std::errc() || r.ptr != end || pid <= 0) continue;
+    if (pid == ::getpid() || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
+      fs::remove(e.path(), ec);
+      if (!ec) say("removed " + e.path().string() + ", left by an earlier process");
+    }
+  }
 }
 
 std::string generations_header() {
@@ -505,11 +628,15 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
       file_matches_config = write_config(load_experiment_config(config_file.string())) == config_text;
     }
     s = parse_checkpoint(ckpt.string(), config_hash, config_file_hash, file_matches_config);
+    check_checkpoint(s, cfg, ckpt.string());
+    remove_stale_temporaries(dir, say);
     if (s.stage >= static_cast<int>(cfg.stages.size())) {
       say("run in " + run_dir + " is already complete; nothing to resume");
       return true;
     }
     // rows written after the checkpoint are written again
+    (void)read_run_csv(gens_csv, generations_header(), s.generation_rows,
+                       "one per generation up to the checkpoint");
     truncate_csv(gens_csv, s.generation_rows);
     truncate_pruning_csv(prune_csv, s.generation);
     say("resuming at stage '" + cfg.stages[s.stage].name + "', generation " +
@@ -539,23 +666,44 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
     results.push_back(std::move(r));
   }
   // final outcomes of finished stages, for summary.yaml
-  for (auto& r : results) {
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    StageResult& r = results[k];
+    const int n = cfg.stages[k].tournament.final_terrains;
+    if (n == 0) continue;
     const fs::path f = dir / ("final_" + r.name + ".csv");
-    std::ifstream in(f);
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
+    const auto rows = read_run_csv(f, trial::trials_csv_header(), n,
+                                   "the winner of stage '" + r.name + "' on its final terrains");
+    for (std::size_t j = 0; j < rows.size(); ++j) {
       std::vector<std::string> c;
-      std::stringstream ls(line);
+      std::stringstream ls(rows[j]);
       for (std::string x; std::getline(ls, x, ',');) c.push_back(x);
-      if (c.size() < 12) continue;
+      const int line = static_cast<int>(j) + 2;
+      if (c.size() != 12)
+        throw InputError(f.string(), line, "", "12 fields",
+                         std::to_string(c.size()) + "; refusing to resume");
+      // a metric undefined for a trial is written as nan
+      const auto field = [&](std::size_t i, bool finite = false) {
+        double x = 0;
+        const char* end = c[i].data() + c[i].size();
+        const auto res = std::from_chars(c[i].data(), end, x);
+        if (res.ec != std::errc() || res.ptr != end || (finite && !std::isfinite(x)))
+          throw InputError(f.string(), line, "",
+                           std::string(finite ? "a finite number" : "a number or nan") +
+                               " in field " + std::to_string(i + 1) + " (" +
+                               std::string(kFinalCsvFields[i]) + ")",
+                           "'" + c[i] + "'; refusing to resume");
+        return x;
+      };
       TrialOutcome o;
-      o.fitness_m = std::stod(c[2]);
+      o.fitness_m = field(2, true);
+      if (c[3] != "0" && c[3] != "1")
+        throw InputError(f.string(), line, "", "0 or 1 in field 4 (fell)",
+                         "'" + c[3] + "'; refusing to resume");
       o.fell = c[3] == "1";
-      o.cmt = std::stod(c[5]);
-      o.mean_speed_mps = std::stod(c[6]);
-      o.step_length_m = std::stod(c[7]);
-      o.double_stance_pct = std::stod(c[8]);
+      o.cmt = field(5);
+      o.mean_speed_mps = field(6);
+      o.step_length_m = field(7);
+      o.double_stance_pct = field(8);
       r.final_outcomes.push_back(o);
     }
   }

@@ -28,19 +28,30 @@ SurvivalTable read_survival_table(const std::string& path, const control::Channe
                                   const std::string& key) {
   const YamlDoc doc = load_yaml_file(path);
   const YAML::Node t = doc.root[key];
-  if (!t.IsMap() || !t["frequency"].IsMap())
-    throw InputError(path, detail::node_line(t), key, "a map with 'frequency' rows", detail::node_text(t));
+  // a const node's missing key is an invalid node: ask IsDefined() before anything else
+  if (!t.IsDefined() || !t.IsMap() || !t["frequency"].IsDefined() || !t["frequency"].IsMap())
+    throw InputError(path, detail::node_line(t.IsDefined() ? t : doc.root), key,
+                     "a survival table: a map '" + key + "' with 'frequency' rows (the layout of "
+                     "docs/paper-results.yaml)",
+                     t.IsDefined() ? detail::node_text(t) : "no key '" + key + "'");
   SurvivalTable out;
   out.runs = 0;
   out.frequency.assign(l.num_networks(), std::vector<double>(l.num_inputs(), 0.0));
   for (int i = 0; i < l.num_inputs(); ++i) {
     const YAML::Node row = t["frequency"][l.inputs[i]];
-    if (!row.IsSequence() || static_cast<int>(row.size()) != l.num_networks())
+    if (!row.IsDefined() || !row.IsSequence() || static_cast<int>(row.size()) != l.num_networks())
       throw InputError(path, detail::node_line(row.IsDefined() ? row : t["frequency"]),
                        key + ".frequency." + l.inputs[i],
                        "a list of " + std::to_string(l.num_networks()) + " frequencies",
                        detail::node_text(row));
-    for (int n = 0; n < l.num_networks(); ++n) out.frequency[n][i] = row[n].as<double>();
+    for (int n = 0; n < l.num_networks(); ++n) {
+      double f = 0;
+      if (!row[n].IsScalar() || !YAML::convert<double>::decode(row[n], f) || !(f >= 0 && f <= 1))
+        throw InputError(path, detail::node_line(row[n]),
+                         key + ".frequency." + l.inputs[i] + "[" + std::to_string(n) + "]",
+                         "a frequency in [0, 1]", detail::node_text(row[n]));
+      out.frequency[n][i] = f;
+    }
   }
   return out;
 }

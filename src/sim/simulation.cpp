@@ -44,6 +44,10 @@ SimulationConfig load_simulation_config(const std::string& path,
       const auto beside = std::filesystem::path(path).parent_path() / f;
       if (std::filesystem::exists(beside)) f = beside;
     }
+    if (!std::filesystem::is_regular_file(f))
+      fail_at_key(doc, "model.file", "a model parameter file (beside the config or from the "
+                                     "working directory)",
+                  "'" + model["file"].Scalar() + "', no such file");
     cfg.model.params = read_config<Human2dParams>(load_yaml_file(f.string()));
   }
   read_config_into(doc, cfg);

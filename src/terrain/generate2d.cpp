@@ -132,10 +132,7 @@ ProfileStats profile_statistics(const Profile& profile, double from_x_m, double 
 }
 
 void write_profile_csv(const Profile& profile, const std::string& path) {
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw InputError("--out", 0, "", "a file in an existing directory",
-                     "'" + path + "' (no directory '" + dir.string() + "')");
+  check_output_file(path, "--out");
   AtomicFile file(path);
   auto& out = file.stream();
   out << "x,y\n";

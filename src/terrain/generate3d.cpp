@@ -45,14 +45,6 @@ int steps_in(double extent_m, double spacing_m) {
   return static_cast<int>(std::floor(extent_m / spacing_m + 1e-9));
 }
 
-/// Fails with an InputError when the directory of path does not exist.
-void require_directory(const std::string& path, const std::string& flag) {
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw InputError(flag, 0, "", "a file in an existing directory",
-                     "'" + path + "' (no directory '" + dir.string() + "')");
-}
-
 /// One +-1 random-walk step.
 int walk_step(Rng& rng) { return rng.bernoulli(0.5) ? 1 : -1; }
 
@@ -258,7 +250,7 @@ Heightfield3dStats heightfield_statistics(const Heightfield& field, double flat_
 
 void write_heightfield_csv(const Heightfield& field, const std::string& path,
                            const std::string& flag) {
-  require_directory(path, flag);
+  check_output_file(path, flag);
   AtomicFile file(path);
   auto& out = file.stream();
   out << "x,y,z\n";
@@ -296,7 +288,7 @@ std::array<double, 3> height_colour(double t) {
 
 void write_heightfield_ppm(const Heightfield& field, const std::string& path,
                            const std::string& flag) {
-  require_directory(path, flag);
+  check_output_file(path, flag);
   const int nx = std::max(field.nx, 1), ny = std::max(field.ny, 1);
   // integer upscaling: short side >= 200 px where the long side stays <= 8000 px
   const int want = (200 + std::min(nx, ny) - 1) / std::min(nx, ny);

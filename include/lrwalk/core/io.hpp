@@ -12,7 +12,8 @@
 namespace lrwalk {
 
 /// A file written at `<path>.tmp.<pid>` and renamed to path by commit(). If commit() is never
-/// called (error, exception) the temporary file is removed and path is left untouched.
+/// called (error, exception) the temporary file is removed and path is left untouched. A file
+/// that cannot be opened is an InputError naming it.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -21,7 +22,8 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ofstream& stream() { return out_; }
-  /// Flushes, closes and renames into place; throws std::runtime_error on an I/O failure.
+  /// Flushes, closes and renames into place; throws an InputError on an I/O failure (a full disk,
+  /// a directory that went away).
   void commit();
   const std::string& path() const { return path_; }
 
@@ -31,6 +33,12 @@ class AtomicFile {
   std::ofstream out_;
   bool committed_ = false;
 };
+
+/// Checks, before any work, that a file can be written at path: not a directory, in an existing
+/// writable directory. Otherwise an InputError naming `what` (the option or key) and the path.
+void check_output_file(const std::string& path, const std::string& what);
+/// Checks that path is, or can be created as, a writable directory: no part of it is a file.
+void check_output_directory(const std::string& path, const std::string& what);
 
 /// The shortest text that reads back to the same double (std::to_chars).
 std::string format_double(double x);

@@ -1,0 +1,277 @@
+// A property test of the loaders: every shipped config, genotype, mask, model, terrain preset and
+// the survival table, mutated thousands of times (lines deleted, duplicated, moved; values
+// replaced by other types and numeric extremes; random bytes; truncation; indentation), either
+// loads or fails with an InputError (exit 2 in the tool) carrying a message. Any other exception
+// (exit 1, "internal error") fails the test, and a crash or hang fails it under ctest. In-process
+// for speed; a smaller sample goes through the binary to check the exit codes themselves.
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+#include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/core/config.hpp"
+#include "lrwalk/core/error.hpp"
+#include "lrwalk/core/io.hpp"
+#include "lrwalk/evolve/experiment.hpp"
+#include "lrwalk/evolve/rsil.hpp"
+#include "lrwalk/model2d/params.hpp"
+#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/model3d/params.hpp"
+#include "lrwalk/sim/simulation.hpp"
+#include "lrwalk/terrain/presets.hpp"
+#include "lrwalk/trial/trial.hpp"
+#include "lrwalk/trial3d/sensors.hpp"
+#include "lrwalk/trial3d/trial3d.hpp"
+#include "temp_dir.hpp"
+
+namespace lrwalk {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kSource = LRWALK_SOURCE_DIR;
+
+// A shipped file and the loader that reads its kind.
+struct Subject {
+  std::string file;  // relative to the source tree
+  std::function<void(const std::string&)> load;
+};
+
+std::vector<Subject> subjects() {
+  const auto experiment = [](const std::string& p) { (void)evolve::load_experiment_config(p); };
+  const auto genotype = [](const std::string& p) { (void)control::load_genotype(p); };
+  const auto preset2d = [](const std::string& p) { (void)terrain::load_terrain_preset(p); };
+  const auto preset3d = [](const std::string& p) { (void)terrain::load_heightfield_preset(p); };
+  const auto simulation = [](const std::string& p) { (void)sim::load_simulation_config(p); };
+  return {
+      {"configs/quickstart.yaml", experiment},
+      {"configs/paper2d/pipeline.yaml", experiment},
+      {"configs/paper2d/rsil.yaml", experiment},
+      {"configs/paper3d/quick.yaml", experiment},
+      {"configs/paper3d/medium.yaml", experiment},
+      {"configs/paper3d/pipeline.yaml", experiment},
+      {"configs/simulate/standing.yaml", simulation},
+      {"configs/simulate/free_flight.yaml", simulation},
+      {"configs/simulate/fall_on_rough.yaml", simulation},
+      {"configs/trial/paper2d_lpd.yaml", [](const std::string& p) { (void)trial::load_trial_config(p); }},
+      {"configs/trial/paper2d_fil.yaml", [](const std::string& p) { (void)trial::load_trial_config(p); }},
+      {"configs/trial/paper3d.yaml", [](const std::string& p) { (void)trial3d::load_trial3d_config(p); }},
+      {"configs/genotypes/stand_lpd.yaml", genotype},
+      {"configs/genotypes/step_lpd.yaml", genotype},
+      {"configs/genotypes/flame_lpd.yaml", genotype},
+      {"configs/masks/paper_rsil.yaml",
+       [](const std::string& p) { (void)control::load_mask(p, model2d::sensor_layout()); }},
+      {"configs/masks/paper_sil3d.yaml",
+       [](const std::string& p) { (void)control::load_mask(p, trial3d::sensor_layout()); }},
+      {"configs/models/human2d.yaml",
+       [](const std::string& p) { (void)read_config<model2d::Human2dParams>(load_yaml_file(p)); }},
+      {"configs/models/flame.yaml", [](const std::string& p) { (void)model3d::load_flame_params(p); }},
+      {"terrain/flat.yaml", preset2d},
+      {"terrain/paper2d.yaml", preset2d},
+      {"terrain/slightly_rough.yaml", preset3d},
+      {"terrain/tournament_3d.yaml", preset3d},
+      {"terrain/rough_max.yaml", preset3d},
+      {"docs/paper-results.yaml",
+       [](const std::string& p) { (void)evolve::read_survival_table(p, model2d::sensor_layout()); }},
+  };
+}
+
+std::string read_all(const fs::path& p) {
+  std::string text;
+  if (!read_text_file(p.string(), text)) ADD_FAILURE() << "cannot read " << p;
+  return text;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l + "\n";
+  return s;
+}
+
+// Values of other types and numeric extremes put in place of a value.
+const std::vector<std::string> kValues = {
+    "",      "~",        "[1, 2]", "{a: 1}",   "abc",   "-1",   "0",     "1e308", "-1e308",
+    "nan",   ".inf",     "-.inf",  "1e-320",   "2.5",   "true", "'x'",   "[]",    "{}",
+    "9223372036854775808", "-9223372036854775809", "18446744073709551616", "1e9", "-0",
+    "&a 1",  "*a",       "[[1]]",  "2147483648", "[1, [2, {b: c}]]", "\"\\u0000\"", "0x10"};
+
+// One random mutation of a YAML text (deterministic for a given generator state).
+std::string mutate(const std::string& text, std::mt19937_64& rng, std::string& what) {
+  auto lines = split_lines(text);
+  const auto pick = [&](std::size_t n) {
+    return static_cast<std::size_t>(std::uniform_int_distribution<std::size_t>(0, n - 1)(rng));
+  };
+  if (lines.empty()) lines.push_back("");
+  const std::size_t i = pick(lines.size());
+  switch (pick(8)) {
+    case 0:
+      what = "delete line " + std::to_string(i + 1);
+      lines.erase(lines.begin() + static_cast<long>(i));
+      return join_lines(lines);
+    case 1:
+      what = "duplicate line " + std::to_string(i + 1);
+      lines.insert(lines.begin() + static_cast<long>(i), lines[i]);
+      return join_lines(lines);
+    case 2: {
+      const std::size_t j = pick(lines.size());
+      what = "copy line " + std::to_string(i + 1) + " before line " + std::to_string(j + 1);
+      lines.insert(lines.begin() + static_cast<long>(j), lines[i]);
+      return join_lines(lines);
+    }
+    case 3: {
+      // the value after a key, or an element of a flow list
+      const std::string& v = kValues[pick(kValues.size())];
+      std::string& l = lines[i];
+      const auto colon = l.find(": ");
+      const auto comma = l.find(", ");
+      const auto at = colon != std::string::npos ? colon + 2 : comma != std::string::npos ? comma + 2 : 0;
+      const auto end = l.find_first_of(",}]#", at);
+      what = "line " + std::to_string(i + 1) + ": value -> '" + v + "'";
+      l = l.substr(0, at) + v + (end == std::string::npos ? "" : l.substr(end));
+      return join_lines(lines);
+    }
+    case 4: {
+      std::string s = text;
+      const std::size_t k = 1 + pick(8);
+      what = std::to_string(k) + " random bytes";
+      for (std::size_t n = 0; n < k && !s.empty(); ++n)
+        s[pick(s.size())] = static_cast<char>(pick(256));
+      return s;
+    }
+    case 5: {
+      const std::size_t at = pick(text.size() + 1);
+      what = "truncate at byte " + std::to_string(at);
+      return text.substr(0, at);
+    }
+    case 6:
+      what = "indent line " + std::to_string(i + 1);
+      if (lines[i].rfind("  ", 0) == 0 && pick(2)) lines[i] = lines[i].substr(2);
+      else lines[i] = "  " + lines[i];
+      return join_lines(lines);
+    default: {
+      // a key renamed: unknown keys, and keys of the other model's configs
+      static const std::vector<std::string> keys = {"trial3d", "trial", "stages", "model", "walk",
+                                                    "seed", "terrain", "mask", "kind", "x"};
+      std::string& l = lines[i];
+      const auto colon = l.find(':');
+      const auto first = l.find_first_not_of(" -");
+      const std::string& k = keys[pick(keys.size())];
+      what = "line " + std::to_string(i + 1) + ": key -> '" + k + "'";
+      if (colon != std::string::npos && first != std::string::npos && first < colon)
+        l = l.substr(0, first) + k + l.substr(colon);
+      return join_lines(lines);
+    }
+  }
+}
+
+// The property, one subject: every mutation loads or throws an InputError with a message.
+void check_subject(const Subject& s, int mutations, std::uint64_t seed, const fs::path& dir) {
+  const std::string original = read_all(kSource / s.file);
+  // the mutated copy sits where the original does in a copy of the tree (relative paths inside
+  // resolve alike)
+  const fs::path copy = dir / s.file;
+  fs::create_directories(copy.parent_path());
+  std::mt19937_64 rng(seed);
+  int loaded = 0, refused = 0;
+  for (int m = 0; m < mutations; ++m) {
+    std::string what, then;
+    std::string text = mutate(original, rng, what);
+    if (m % 3 == 2) {  // some get two
+      text = mutate(text, rng, then);
+      what += ", then " + then;
+    }
+    {
+      std::ofstream out(copy, std::ios::binary | std::ios::trunc);
+      out << text;
+    }
+    try {
+      s.load(copy.string());
+      ++loaded;
+    } catch (const InputError& e) {
+      ++refused;
+      if (std::string(e.what()).empty()) ADD_FAILURE() << s.file << " (" << what << "): empty message";
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << s.file << " (" << what << "): not an InputError but " << typeid(e).name()
+                    << ": " << e.what() << "\n--- text:\n" << text;
+    }
+  }
+  {
+    std::ofstream out(copy, std::ios::binary | std::ios::trunc);
+    out << original;  // other subjects may read this file
+  }
+  // the property says little unless both outcomes occur
+  EXPECT_GT(refused, mutations / 10) << s.file;
+  ::testing::Test::RecordProperty(fs::path(s.file).stem().string() + "_loaded", loaded);
+}
+
+TEST(LoadersProperty, EveryMutationOfEveryShippedFileLoadsOrIsAnInputError) {
+  const test_util::TempDir dir("lrwalk_loaders", "property");
+  fs::copy(kSource / "configs", dir.path() / "configs", fs::copy_options::recursive);
+  std::uint64_t seed = 1;
+  for (const auto& s : subjects()) {
+    SCOPED_TRACE(s.file);
+    check_subject(s, 300, seed++, dir.path());
+  }
+}
+
+// Through the binary: exit 0 or 2 (with "error:" on stderr), never 1, a signal or a hang.
+TEST(LoadersProperty, TheBinaryAnswersMutatedInputsWithExitZeroOrTwo) {
+  const test_util::TempDir dir("lrwalk_loaders", "binary");
+  struct Case {
+    std::string file, command;  // command with {} for the mutated file
+  };
+  const std::string out = (dir.path() / "out.csv").string();
+  const std::vector<Case> cases = {
+      {"configs/genotypes/stand_lpd.yaml",
+       "eval {} --terrains 1 --seed 1 --set time_cap=0.05 --out " + out},
+      {"configs/trial/paper2d_lpd.yaml",
+       "eval " + (kSource / "configs/genotypes/stand_lpd.yaml").string() +
+           " -c {} --terrains 1 --seed 1 --set time_cap=0.05 --out " + out},
+      {"configs/simulate/standing.yaml", "simulate {} --set duration=0.01 --quiet --out " + out},
+      {"terrain/paper2d.yaml", "terrain {} --seed 1 --length 5"},
+  };
+  std::mt19937_64 rng(99);
+  for (const auto& c : cases) {
+    const std::string original = read_all(kSource / c.file);
+    const fs::path copy = dir.path() / fs::path(c.file).filename();
+    for (int m = 0; m < 12; ++m) {
+      std::string what;
+      const std::string text = mutate(original, rng, what);
+      {
+        std::ofstream o(copy, std::ios::binary | std::ios::trunc);
+        o << text;
+      }
+      std::string cmd = c.command;
+      cmd.replace(cmd.find("{}"), 2, copy.string());
+      const std::string log = (dir.path() / "log.txt").string();
+      const int status =
+          std::system(("timeout 10 " + std::string(LRWALK_BINARY) + " " + cmd + " > " + log + " 2>&1").c_str());
+      const std::string printed = read_all(log);
+      ASSERT_TRUE(WIFEXITED(status)) << cmd << " (" << what << ")";
+      const int rc = WEXITSTATUS(status);
+      EXPECT_TRUE(rc == 0 || rc == 2) << c.file << " (" << what << "): exit " << rc << "\n" << printed;
+      if (rc == 2) {
+        EXPECT_NE(printed.find("error"), std::string::npos) << printed;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lrwalk
