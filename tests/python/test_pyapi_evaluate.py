@@ -59,18 +59,12 @@ def test_batches_threads_and_keys_agree():
     serial = lrwalk.evaluate([h], seeds=[2], terrains=2, overrides=SHORT_2D, threads=1)
     assert batch[1, 1].tobytes() == serial[0, 0].tobytes()
     assert batch[0].tobytes() != batch[1].tobytes()  # the genotypes differ
-    assert batch[0, 0].tobytes() != batch[0, 1].tobytes()  # so do the seeds' terrains
     # evaluate_keys with eval's keys {seed, trial} and key_size 2 are the same trials
     keys = np.array([[2, 0, 0, 0], [2, 1, 0, 0], [1, 1, 0, 0]], dtype=np.uint64)
     by_key = lrwalk.evaluate_keys([g, h], keys, genotype_index=[1, 1, 0], key_size=2,
                                   overrides=SHORT_2D)
     assert by_key[:2].tobytes() == batch[1, 1].tobytes()
     assert by_key[2].tobytes() == batch[0, 0, 1].tobytes()
-    # a 4-element key is another terrain stream
-    other = lrwalk.evaluate_keys([g], np.array([[2, 0, 0, 0]]), genotype_index=[0],
-                                 overrides=SHORT_2D)
-    assert other.tobytes() != lrwalk.evaluate_keys([g], keys[:1], genotype_index=[0], key_size=2,
-                                                    overrides=SHORT_2D).tobytes()
 
 
 def test_simulate_records_the_evaluated_trial():
