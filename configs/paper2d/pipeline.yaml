@@ -8,7 +8,7 @@
 #
 # Where the paper can be read more than one way, this config states the reading that
 # docs/REPRODUCTION.md found to reproduce it (each key's old value gives the old behaviour):
-# - joint limits 10x Table 2's gains, so that the knee overshoots its limit by < 1 deg "typically"
+# - joint limits 10x Table 2's gains (lrwalk's model defaults, configs/models/human2d.yaml), so that the knee overshoots its limit by < 1 deg "typically"
 #   (Section 2.3) instead of the 8-22 deg Table 2's numbers allow under walking loads;
 # - gait-initiation weights in [-0.01, 0.01] (units of output_scale = 100 N m): the paper's
 #   [-1, 1] read in N m per normalised input;
@@ -21,10 +21,6 @@ pd_population: {init_min: -0.01, init_max: 0.01}
 trial:
   terrain: {preset: paper2d}
   time_cap: 120              # s; ours (the paper gives only the torque budget)
-  model:
-    hip_limit:   {kp: 1000, kd: 50}     # N m/rad, N m s/rad (Table 2: 100, 5)
-    knee_limit:  {kp: 3000, kd: 150}    # (Table 2: 300, 15)
-    ankle_limit: {kp: 50, kd: 2.5}      # (Table 2: 5, 0.25)
 stages:
   - name: lpd
     mask: lpd
