@@ -39,6 +39,9 @@ find_package(OpenMP REQUIRED)
 # Open Dynamics Engine (the 3D Flame model, docs/MODEL3D.md): Debian's libode-dev, double precision.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+# Google Highway (Debian's libhwy-dev): portable SIMD with runtime dispatch for the batched 2D
+# kernels (docs/ARCHITECTURE.md, "SIMD lanes")
+find_package(hwy REQUIRED)
 
 # ---- the library --------------------------------------------------------------------------------
 file(GLOB_RECURSE LRWALK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -46,7 +49,9 @@ add_library(lrwalk_lib STATIC ${LRWALK_SOURCES})
 target_include_directories(lrwalk_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 # yaml-cpp and Eigen headers are third-party: keep their warnings out of ours.
 target_include_directories(lrwalk_lib SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIR})
-target_link_libraries(lrwalk_lib PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX PkgConfig::ODE)
+target_link_libraries(lrwalk_lib PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX PkgConfig::ODE hwy::hwy)
+# the Highway kernel files re-include themselves by their path from the source root
+target_include_directories(lrwalk_lib PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lrwalk_lib PUBLIC LRWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ---- distributed evaluation over MPI (docs/CLUSTER.md) -------------------------------------------

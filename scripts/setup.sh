@@ -25,6 +25,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   libode-dev
+  libhwy-dev
   libopenmpi-dev openmpi-bin
 )
 if [ "$python" = 1 ]; then packages+=(python3-venv); fi

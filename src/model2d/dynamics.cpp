@@ -1,10 +1,11 @@
 #include "lrwalk/model2d/dynamics.hpp"
 
-#include <bit>
+#include <hwy/highway.h>
+
 #include <cmath>
-#include <cstdint>
 #include <new>
 
+#include "lrwalk/core/sincos-inl.hpp"
 #include "lrwalk/model2d/joint_limits.hpp"
 
 namespace lrwalk::model2d {
@@ -14,91 +15,10 @@ namespace {
 using Mat3 = Eigen::Matrix3d;
 using Mat32 = Eigen::Matrix<double, 3, 2>;
 
-// sin and cos of one angle in plain IEEE double arithmetic, so that every x86-64 machine gives
-// the same bits (the C library picks FMA or SSE2 code by CPU, which need not round alike) and
-// neither a call nor the library's rounding-mode save and restore is needed. The method
-// and coefficients are those of fdlibm (e_rem_pio2.c, k_sin.c, k_cos.c; Copyright (C) 1993 Sun
-// Microsystems, "Permission to use, copy, modify, and distribute this software is freely granted,
-// provided that this notice is preserved"): Cody-Waite reduction x = n pi/2 + (y0 + y1) with pi/2
-// split into 33-bit pieces, then minimax polynomials on [-pi/4, pi/4]; error below 1 ulp.
-// Beyond |x| = 1.5e6 rad (and for inf and NaN) std::sin and std::cos take over.
-struct SinCos {
-  double sin, cos;
-};
-
-constexpr double kS1 = -1.66666666666666324348e-01, kS2 = 8.33333333332248946124e-03,
-                 kS3 = -1.98412698298579493134e-04, kS4 = 2.75573137070700676789e-06,
-                 kS5 = -2.50507602534068634195e-08, kS6 = 1.58969099521155010221e-10;
-constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.38888888888741095749e-03,
-                 kC3 = 2.48015872894767294178e-05, kC4 = -2.75573143513906633035e-07,
-                 kC5 = 2.08757232129817482790e-09, kC6 = -1.13596475577881948265e-11;
-
-// sin(x + y) for |x + y| <= pi/4, y the tail of x (no tail: y = 0, k_sin.c's iy = 0 branch)
-template <bool kTail>
-inline double sin_kernel(double x, double y) {
-  const double z = x * x, w = z * z;
-  const double r = kS2 + z * (kS3 + z * kS4) + z * w * (kS5 + z * kS6);
-  const double v = z * x;
-  if constexpr (kTail) return x - ((z * (0.5 * y - v * r) - y) - v * kS1);
-  return x + v * (kS1 + z * r);
-}
-
-// cos(x + y) for |x + y| <= pi/4, y the tail of x (no tail: y = 0)
-template <bool kTail>
-inline double cos_kernel(double x, double y) {
-  const double z = x * x, w = z * z;
-  const double r = z * (kC1 + z * (kC2 + z * kC3)) + w * w * (kC4 + z * (kC5 + z * kC6));
-  const double hz = 0.5 * z;
-  const double u = 1.0 - hz;
-  if constexpr (kTail) return u + (((1.0 - u) - hz) + (z * r - x * y));
-  return u + (((1.0 - u) - hz) + z * r);
-}
-
-inline int biased_exponent(double x) {
-  return static_cast<int>((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff);
-}
-
-SinCos sin_cos(double x) {
-  constexpr double kPio4 = 7.85398163397448278999e-01;
-  constexpr double kMaxReduced = 1.5e6;  // n pi/2 stays exact in the 33-bit pieces up to 2^20
-  if (std::abs(x) < 0x1p-27) return {x, 1.0};  // exact to rounding (and keeps the sign of 0)
-  if (std::abs(x) <= kPio4) return {sin_kernel<false>(x, 0.0), cos_kernel<false>(x, 0.0)};
-  if (!(std::abs(x) < kMaxReduced)) return {std::sin(x), std::cos(x)};
-  constexpr double kToInt = 0x1.8p52;  // adding and subtracting it rounds to an integer
-  constexpr double kInvPio2 = 6.36619772367581382433e-01;
-  constexpr double kPio2_1 = 1.57079632673412561417e+00, kPio2_1t = 6.07710050650619224932e-11;
-  constexpr double kPio2_2 = 6.07710050630396597660e-11, kPio2_2t = 2.02226624879595063154e-21;
-  constexpr double kPio2_3 = 2.02226624871116645580e-21, kPio2_3t = 8.47842766036889956997e-32;
-  // n = nearest integer to x / (pi/2); r - w = x - n pi/2 to 85 bits
-  const double fn = (x * kInvPio2 + kToInt) - kToInt;
-  double r = x - fn * kPio2_1;
-  double w = fn * kPio2_1t;
-  double y0 = r - w;
-  // where the subtraction cancelled many bits, take off further pieces of pi/2
-  const int ex = biased_exponent(x);
-  if (ex - biased_exponent(y0) > 16) {
-    double t = r;
-    w = fn * kPio2_2;
-    r = t - w;
-    w = fn * kPio2_2t - ((t - r) - w);
-    y0 = r - w;
-    if (ex - biased_exponent(y0) > 49) {
-      t = r;
-      w = fn * kPio2_3;
-      r = t - w;
-      w = fn * kPio2_3t - ((t - r) - w);
-      y0 = r - w;
-    }
-  }
-  const double y1 = (r - y0) - w;
-  const double s = sin_kernel<true>(y0, y1), c = cos_kernel<true>(y0, y1);
-  switch (static_cast<int>(fn) & 3) {
-    case 0: return {s, c};
-    case 1: return {c, -s};
-    case 2: return {-s, -c};
-    default: return {-c, s};
-  }
-}
+// sin and cos: core/sincos-inl.hpp's deterministic kernel, inlined (its double instantiation
+// for the baseline target)
+using SinCos = core::SinCos;
+inline SinCos sin_cos(double x) { return core::HWY_NAMESPACE::sin_cos(x); }
 
 // A 2-vector as two plain doubles. The kernel works on these rather than on Eigen's Vec2: GCC
 // builds an Eigen 2-vector from two scalars by storing both halves to memory and reloading them

@@ -2,14 +2,20 @@
 
 #include <cmath>
 
+#include "lrwalk/core/sincos.hpp"
+
 namespace lrwalk::model2d {
 
 namespace {
 // direction of a leg link at absolute angle a: (sin a, -cos a) (down when a = 0)
-Vec2 down(double a) { return {std::sin(a), -std::cos(a)}; }
+Vec2 down(double a) {
+  const core::SinCos r = core::sin_cos(a);
+  return {r.sin, -r.cos};
+}
 // a vector given in a link frame, rotated by the link's absolute angle
 Vec2 rotate(double a, const Vec2& v) {
-  const double c = std::cos(a), s = std::sin(a);
+  const core::SinCos r = core::sin_cos(a);
+  const double c = r.cos, s = r.sin;
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 // velocity of a point at offset r (from a joint) on a link turning at w: w x r
@@ -128,7 +134,7 @@ State2d standing_state(const Model2d& model, double hip_x_m, double ground_y_m) 
   const double depth = model.total_mass_kg * model.params.gravity_mps2 /
                        (4.0 * model.params.contact.k_N_per_m);
   s.q[kX] = hip_x_m;
-  s.q[kY] = ground_y_m - depth + model.params.foot.ankle_height_m + leg * std::cos(lean);
+  s.q[kY] = ground_y_m - depth + model.params.foot.ankle_height_m + leg * core::sin_cos(lean).cos;
   return s;
 }
 

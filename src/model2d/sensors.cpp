@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "lrwalk/core/sincos.hpp"
+
 namespace lrwalk::model2d {
 
 const control::ChannelLayout& sensor_layout() {
@@ -34,7 +36,8 @@ FootContacts foot_contacts(const Model2d& model, const Vec9& q,
   for (int side = 0; side < 2; ++side) {
     const int j = kHipL + 3 * side;
     const double thigh = q[kTorso] + q[j], shank = thigh + q[j + 1];
-    const double x = q[kX] + p.thigh.length_m * std::sin(thigh) + p.shank.length_m * std::sin(shank);
+    const double x = q[kX] + p.thigh.length_m * core::sin_cos(thigh).sin +
+                     p.shank.length_m * core::sin_cos(shank).sin;
     (side == 0 ? f.left_ankle_x_m : f.right_ankle_x_m) = x;
   }
   return f;

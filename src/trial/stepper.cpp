@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lrwalk/core/sincos.hpp"
 #include "lrwalk/model2d/integrator.hpp"
 
 namespace lrwalk::trial {
@@ -15,7 +16,8 @@ namespace {
 bool knee_below_ground(const Model2d& model, const terrain::Profile& ground, const Vec9& q, int j) {
   const double thigh = q[kTorso] + q[j];
   const double l = model.params.thigh.length_m;
-  const double x = q[kX] + l * std::sin(thigh), y = q[kY] - l * std::cos(thigh);
+  const core::SinCos r = core::sin_cos(thigh);
+  const double x = q[kX] + l * r.sin, y = q[kY] - l * r.cos;
   return y < ground.height(x);
 }
 
