@@ -1,18 +1,18 @@
+// step(): euler and semi_implicit_euler are the double instantiation of the template in
+// integrator-inl.hpp (the batched step's too); rk4 (for validation) only here.
 #include "lrwalk/model2d/integrator.hpp"
 
-#include <algorithm>
+#include <hwy/highway.h>
+
 #include <cmath>
+
+#include "src/model2d/integrator-inl.hpp"
 
 namespace lrwalk::model2d {
 
 const char* check_state(const State2d& s) {
-  // the common case in one cheap pass: x * 0 is 0 for a finite x and NaN otherwise, so the sum
-  // is 0 exactly when all 18 numbers are finite, and the bounds are then plain maxima
-  const double non_finite = (s.q.array() * 0.0).sum() + (s.qd.array() * 0.0).sum();
-  if (non_finite == 0.0 && std::max(std::abs(s.q[kX]), std::abs(s.q[kY])) <= kMaxPosition_m &&
-      std::max(std::abs(s.qd[kX]), std::abs(s.qd[kY])) <= kMaxSpeed_mps &&
-      s.qd.tail<kNumCoords - kTorso>().cwiseAbs().maxCoeff() <= kMaxAngularSpeed_radps)
-    return nullptr;
+  // the common case in one cheap pass (the batched step's check)
+  if (HWY_NAMESPACE::state_sane_t<double>(s)) return nullptr;
   // otherwise name the first problem
   for (int i = 0; i < kNumCoords; ++i)
     if (!std::isfinite(s.q[i]) || !std::isfinite(s.qd[i])) return "non-finite state (NaN or inf)";
@@ -37,16 +37,10 @@ StepStatus step(const Model2d& model, const terrain::Profile* ground, State2d& s
   switch (cfg.method) {
     case IntegratorMethod::euler:
     case IntegratorMethod::semi_implicit_euler: {
-      opt.implicit_damping_dt_s = cfg.implicit_contact_damping ? dt : 0.0;
-      evaluate_dynamics(model, ground, s.q, s.qd, tau, s.contacts, true, opt, ev);
-      if (cfg.method == IntegratorMethod::euler) {
-        s.q += dt * s.qd;
-        s.qd += dt * ev.qdd;
-      } else {
-        s.qd += dt * ev.qdd;
-        s.q += dt * s.qd;
-      }
-      break;
+      if (HWY_NAMESPACE::first_order_step_t<double>(model, ground, s, tau, cfg, joint_limits, ev))
+        return StepStatus::ok;
+      if (problem) *problem = check_state(s);
+      return StepStatus::diverged;
     }
     case IntegratorMethod::rk4: {
       // contact anchors are committed at the first stage and held for the others; the inner

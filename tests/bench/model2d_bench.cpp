@@ -10,14 +10,28 @@
 //                               (sim::pd_pose_torque, default gains, target = initial angles);
 //   BM_TextbookTmtEval          the textbook TMT (reference_tmt.hpp) for the free-flight state,
 //   BM_FastDynamicsEval         evaluate_dynamics for the same state: the baseline of the same run,
-//                               their ratio is printed below the table.
+//                               their ratio is printed below the table;
+//   BM_WalkerStep/<case>/<kernel>  16 walkers, each one semi-implicit Euler step per iteration,
+//                               by model2d::step one by one (kernel "scalar") or by
+//                               model2d::step_batch on every compiled SIMD target the CPU runs
+//                               ("avx512", "avx2", ...); per_walker_step is the time of one
+//                               walker-step and the ratios scalar / batched are printed below the
+//                               table. Cases: free_flight (tumbling, no ground contact), standing
+//                               (four contacts, PD pose torques as BM_StandingStep), mixed (the
+//                               walkers of tests/batch_test.cpp: perturbed starts on rough
+//                               terrains, each lane in its own contact state; restarted every
+//                               0.2 s or on a fall).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "lrwalk/core/rng.hpp"
+#include "lrwalk/model2d/batch.hpp"
 #include "lrwalk/model2d/integrator.hpp"
+#include "lrwalk/terrain/generate2d.hpp"
 #include "lrwalk/model2d/reference_tmt.hpp"
 #include "lrwalk/sim/simulation.hpp"
 
@@ -136,6 +150,108 @@ void BM_FastDynamicsEval(benchmark::State& st) {
 }
 BENCHMARK(BM_FastDynamicsEval);
 
+// The walkers of one BM_WalkerStep case: their grounds, starts and how torques are chosen.
+enum class WalkerCase { free_flight, standing, mixed };
+constexpr int kBatchWalkers = 16;
+
+struct WalkerScene {
+  Model2d model = make_model(Human2dParams{});
+  std::vector<terrain::Profile> terrains;
+  std::vector<const terrain::Profile*> grounds;
+  std::vector<State2d> starts;
+  std::vector<Joint6> tau;
+  bool joint_limits = true;
+  bool pd = false;  // PD pose torques towards the start (standing), else the constant tau
+  sim::ControllerConfig pd_gains;
+
+  explicit WalkerScene(WalkerCase c) {
+    Rng rng(StreamPurpose::test, {2, static_cast<std::uint64_t>(c)});
+    terrains.reserve(kBatchWalkers);
+    for (int w = 0; w < kBatchWalkers; ++w) {
+      if (c == WalkerCase::mixed) {
+        terrain::Terrain2dParams p;
+        p.length_m = 8.0;
+        p.roughness_scale = 1.0 + w % 4;
+        terrains.push_back(terrain::profile_for_seed(p, 100 + static_cast<std::uint64_t>(w)));
+      } else {
+        // free flight: ground far below (never looked up, as with no ground)
+        terrains.push_back(terrain::Profile::flat(c == WalkerCase::free_flight ? -100.0 : 0.0));
+      }
+      State2d s;
+      if (c == WalkerCase::free_flight) {
+        s = flying_state();
+        for (int i = 0; i < kNumCoords; ++i) s.qd[i] += rng.uniform(-0.2, 0.2);
+      } else {
+        const double x = c == WalkerCase::mixed ? rng.uniform(0.0, 3.0) : 0.0;
+        s = standing_state(model, x, terrains.back().height(x));
+        if (c == WalkerCase::mixed) {
+          for (int i = kTorso; i < kNumCoords; ++i) s.q[i] += rng.uniform(-0.2, 0.2);
+          s.q[kY] += rng.uniform(-0.005, 0.03);
+          for (int i = 0; i < kNumCoords; ++i) s.qd[i] = rng.uniform(-1.0, 1.0);
+        }
+      }
+      starts.push_back(s);
+      Joint6 t = Joint6::Zero();
+      if (c == WalkerCase::mixed)
+        for (int j = 0; j < kNumJoints; ++j) t[j] = rng.uniform(-30.0, 30.0);
+      tau.push_back(t);
+    }
+    for (const auto& t : terrains) grounds.push_back(&t);
+    joint_limits = c != WalkerCase::free_flight;
+    pd = c == WalkerCase::standing;
+  }
+  // torques of walker w in state s
+  void torques(const std::vector<State2d>& states) {
+    if (!pd) return;
+    for (int w = 0; w < kBatchWalkers; ++w)
+      tau[w] = sim::pd_pose_torque(pd_gains, starts[w].q.segment<kNumJoints>(kHipL), states[w].q,
+                                   states[w].qd);
+  }
+  // a walker that has run 0.2 s, diverged or fallen starts again
+  void restart(std::vector<State2d>& states, const std::vector<StepStatus>& status) const {
+    for (int w = 0; w < kBatchWalkers; ++w)
+      if (status[w] != StepStatus::ok || states[w].t_s > kResetAfter_s || states[w].q[kY] < 0.5)
+        states[w] = starts[w];
+  }
+};
+
+// kernel: nullptr = scalar step() walker by walker
+void BM_WalkerStep(benchmark::State& st, WalkerCase c, const core::SimdTarget* kernel) {
+  WalkerScene scene(c);
+  const IntegratorConfig cfg;
+  std::vector<State2d> s = scene.starts;
+  std::vector<StepStatus> status(s.size(), StepStatus::ok);
+  for (auto _ : st) {
+    scene.torques(s);
+    if (kernel == nullptr) {
+      for (int w = 0; w < kBatchWalkers; ++w)
+        status[w] = step(scene.model, scene.grounds[w], s[w], scene.tau[w], cfg, scene.joint_limits);
+    } else {
+      step_batch(*kernel, scene.model, scene.grounds, s, scene.tau, cfg, scene.joint_limits, status);
+    }
+    benchmark::DoNotOptimize(s.data());
+    scene.restart(s, status);
+  }
+  st.SetItemsProcessed(st.iterations() * kBatchWalkers);
+  st.counters["per_walker_step"] =
+      benchmark::Counter(kBatchWalkers, benchmark::Counter::kIsIterationInvariantRate |
+                                            benchmark::Counter::kInvert);
+}
+
+// one case per (walker case, kernel), registered at start-up for the CPU's targets
+void register_walker_steps() {
+  static const std::vector<core::SimdTarget> targets = core::supported_simd_targets();
+  for (const auto& [c, name] : {std::pair{WalkerCase::free_flight, "free_flight"},
+                                std::pair{WalkerCase::standing, "standing"},
+                                std::pair{WalkerCase::mixed, "mixed"}}) {
+    benchmark::RegisterBenchmark((std::string("BM_WalkerStep/") + name + "/scalar").c_str(),
+                                 BM_WalkerStep, c, nullptr);
+    for (const core::SimdTarget& t : targets)
+      benchmark::RegisterBenchmark((std::string("BM_WalkerStep/") + name + "/" + t.name).c_str(),
+                                   BM_WalkerStep, c, &t);
+  }
+}
+
 // The console table, then the ratio textbook / fast of the two evaluations (medians when
 // --benchmark_repetitions gives them, else the mean of the runs).
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -145,6 +261,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
     for (const Run& r : runs) {
       if (r.error_occurred) continue;
       const std::string& name = r.run_name.function_name;
+      if (name.rfind("BM_WalkerStep/", 0) == 0) {
+        Time& t = walker_[name.substr(std::string("BM_WalkerStep/").size())];
+        const double ns = r.GetAdjustedCPUTime() / kBatchWalkers;
+        if (r.run_type == Run::RT_Aggregate) {
+          if (r.aggregate_name == "median") t.median = ns;
+        } else {
+          t.sum += ns;
+          ++t.count;
+        }
+        continue;
+      }
       Time* t = name == "BM_TextbookTmtEval" ? &textbook_
                 : name == "BM_FastDynamicsEval" ? &fast_
                                                 : nullptr;
@@ -163,6 +290,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
     if (tb > 0.0 && fa > 0.0)
       std::printf("textbook TMT / fast evaluate_dynamics: %.1f ns / %.1f ns = %.1fx\n", tb, fa,
                   tb / fa);
+    // per walker-step: scalar step() / step_batch on each target, per case
+    for (const auto& [key, t] : walker_) {
+      const auto slash = key.find('/');
+      const std::string c = key.substr(0, slash), kernel = key.substr(slash + 1);
+      const auto scalar = walker_.find(c + "/scalar");
+      if (kernel == "scalar" || scalar == walker_.end()) continue;
+      const double sc = scalar->second.value(), ba = t.value();
+      if (sc > 0.0 && ba > 0.0)
+        std::printf("walker-step %s: scalar / %s = %.1f ns / %.1f ns = %.1fx\n", c.c_str(),
+                    kernel.c_str(), sc, ba, sc / ba);
+    }
   }
 
  private:
@@ -172,6 +310,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
     double value() const { return median > 0.0 ? median : count > 0 ? sum / count : 0.0; }
   };
   Time textbook_, fast_;
+  std::map<std::string, Time> walker_;  // "<case>/<kernel>" -> ns per walker-step
 };
 
 }  // namespace
@@ -194,6 +333,7 @@ int main(int argc, char** argv) {
   argc = n;
   argv = args.data();
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  register_walker_steps();
   if (console) {
     RatioReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);

@@ -59,15 +59,44 @@ struct Lanes {
 
 inline Lanes load(const double* p) { return Lanes(hn::LoadU(LaneTag(), p)); }
 inline void store(Lanes x, double* p) { hn::StoreU(x.v, LaneTag(), p); }
+/// Bit i of `bits` is lane i (a walker's bool collected without a round trip through memory,
+/// which would stall the wide load on the narrow stores).
+inline LaneMask mask_from_bits(unsigned bits) {
+  const std::uint8_t b[8] = {static_cast<std::uint8_t>(bits), 0, 0, 0, 0, 0, 0, 0};
+  return {hn::LoadMaskBits(LaneTag(), b)};
+}
+inline unsigned mask_bits(LaneMask m) {
+  std::uint8_t b[8] = {};
+  hn::StoreMaskBits(LaneTag(), m.m, b);
+  return b[0];
+}
 inline LaneMask load_mask(const bool* p) {
-  alignas(64) double bits[kLanes];
-  for (std::size_t i = 0; i < kLanes; ++i) bits[i] = p[i] ? 1.0 : 0.0;
-  return {hn::Load(LaneTag(), bits) != hn::Zero(LaneTag())};
+  unsigned bits = 0;
+  for (std::size_t i = 0; i < kLanes; ++i) bits |= static_cast<unsigned>(p[i]) << i;
+  return mask_from_bits(bits);
 }
 inline void store_mask(LaneMask m, bool* p) {
-  alignas(64) double bits[kLanes];
-  hn::Store(hn::IfThenElseZero(m.m, hn::Set(LaneTag(), 1.0)), LaneTag(), bits);
-  for (std::size_t i = 0; i < kLanes; ++i) p[i] = bits[i] != 0.0;
+  const unsigned bits = mask_bits(m);
+  for (std::size_t i = 0; i < kLanes; ++i) p[i] = ((bits >> i) & 1U) != 0;
+}
+
+/// Element offsets (in doubles) of the kLanes walkers of a block of an array of structs.
+struct LaneIndex {
+  hn::Vec<LaneIntTag> v;
+};
+/// Walker i of the block at i * stride doubles, the lanes from `used` on repeating the last
+/// walker (their results equal its results, so scattering them writes the same bits twice).
+inline LaneIndex lane_index(std::size_t used, std::size_t stride_doubles) {
+  alignas(64) std::int64_t idx[kLanes];
+  for (std::size_t i = 0; i < kLanes; ++i)
+    idx[i] = static_cast<std::int64_t>((i < used ? i : used - 1) * stride_doubles);
+  return {hn::Load(LaneIntTag(), idx)};
+}
+inline Lanes gather(const double* base, LaneIndex i) {
+  return Lanes(hn::GatherIndex(LaneTag(), base, i.v));
+}
+inline void scatter(Lanes x, double* base, LaneIndex i) {
+  hn::ScatterIndex(x.v, LaneTag(), base, i.v);
 }
 
 inline Lanes operator+(Lanes a, Lanes b) { return Lanes(hn::Add(a.v, b.v)); }
@@ -112,12 +141,12 @@ inline Lanes quadrant_bits(Lanes x) {
 }
 template <class F>
 Lanes map_lanes(LaneMask m, Lanes x, Lanes otherwise, F f) {
-  alignas(64) double xs[kLanes], out[kLanes], flag[kLanes];
+  alignas(64) double xs[kLanes], out[kLanes];
   hn::Store(x.v, LaneTag(), xs);
   hn::Store(otherwise.v, LaneTag(), out);
-  hn::Store(hn::IfThenElseZero(m.m, hn::Set(LaneTag(), 1.0)), LaneTag(), flag);
+  const unsigned bits = mask_bits(m);
   for (std::size_t i = 0; i < kLanes; ++i)
-    if (flag[i] != 0.0) out[i] = f(xs[i]);
+    if ((bits >> i) & 1U) out[i] = f(xs[i]);
   return Lanes(hn::Load(LaneTag(), out));
 }
 

@@ -1,0 +1,27 @@
+// Many walkers stepped together on SIMD lanes: the batched form of step() (integrator.hpp).
+//
+// The batched step is the same code as the scalar one: dynamics, contact, joint limits and the
+// integrator are templates over a lane type (src/model2d/*-inl.hpp, docs/ARCHITECTURE.md "SIMD
+// lanes") instantiated once on double (step()) and once per compiled instruction set on Highway
+// vectors (here). Each walker therefore gets exactly the bits step() gives it, whatever the lane
+// width, the walker's position in the batch or its neighbours.
+#pragma once
+
+#include <span>
+
+#include "lrwalk/core/simd.hpp"
+#include "lrwalk/model2d/integrator.hpp"
+
+namespace lrwalk::model2d {
+
+/// Steps states[i] on grounds[i] (not null) under torques[i] for every i, target.lanes walkers
+/// per instruction, each exactly as step(model, grounds[i], states[i], torques[i], config,
+/// joint_limits, &evals[i]) would. status[i] receives its StepStatus; evals (empty: not wanted)
+/// the dynamics at the start of its step. rk4 (validation only) is stepped walker by walker.
+/// All spans have the same size.
+void step_batch(const core::SimdTarget& target, const Model2d& model,
+                std::span<const terrain::Profile* const> grounds, std::span<State2d> states,
+                std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
+                std::span<StepStatus> status, std::span<DynamicsEval> evals = {});
+
+}  // namespace lrwalk::model2d

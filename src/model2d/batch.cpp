@@ -1,0 +1,176 @@
+// step_batch (batch.hpp): the integrator-inl.hpp template instantiated on Highway vectors, once
+// per compiled instruction set (hwy/foreach_target.h), with the walkers gathered into lanes.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "src/model2d/batch.cpp"
+#include <hwy/foreach_target.h>  // re-includes this file once per target
+#include <hwy/highway.h>
+
+#include <cstddef>
+
+#include "lrwalk/model2d/batch.hpp"
+#include "src/model2d/integrator-inl.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace lrwalk::model2d::HWY_NAMESPACE {
+
+namespace {
+
+// kLanes walkers, one per lane (the members step() reads and writes, under State2d's names)
+struct StateLanes {
+  Lanes t_s;
+  Lanes q[kNumCoords], qd[kNumCoords];
+  ContactStateOf<Lanes> contacts[kNumContactPoints];
+};
+struct EvalLanes {
+  Lanes qdd[kNumCoords];
+  Lanes limit_torque_Nm[kNumJoints];
+  ContactOf<Lanes> contacts[kNumContactPoints];
+};
+
+// the walkers of an array of structs T, as the offsets of a lane_index (in doubles)
+template <class T>
+constexpr std::size_t stride_doubles() {
+  static_assert(sizeof(T) % sizeof(double) == 0 && alignof(T) % alignof(double) == 0);
+  return sizeof(T) / sizeof(double);
+}
+
+// one bool per walker: bit i of the mask is walker min(i, used - 1)
+template <class Get>
+LaneMask gather_mask(std::size_t used, Get get) {
+  unsigned bits = 0;
+  for (std::size_t i = 0; i < kLanes; ++i) bits |= static_cast<unsigned>(get(i < used ? i : used - 1)) << i;
+  return mask_from_bits(bits);
+}
+template <class Put>
+void scatter_mask(LaneMask m, std::size_t used, Put put) {
+  const unsigned bits = mask_bits(m);
+  for (std::size_t i = 0; i < used; ++i) put(i, ((bits >> i) & 1U) != 0);
+}
+template <class Put>
+void scatter(Lanes x, std::size_t used, Put put) {
+  alignas(64) double v[kLanes];
+  store(x, v);
+  for (std::size_t i = 0; i < used; ++i) put(i, v[i]);
+}
+
+void scatter_eval(const EvalLanes& ev, std::size_t used, DynamicsEval* out) {
+  for (int c = 0; c < kNumCoords; ++c)
+    scatter(ev.qdd[c], used, [&](std::size_t i, double v) { out[i].qdd[c] = v; });
+  for (int j = 0; j < kNumJoints; ++j)
+    scatter(ev.limit_torque_Nm[j], used, [&](std::size_t i, double v) { out[i].limit_torque_Nm[j] = v; });
+  for (int cp = 0; cp < kNumContactPoints; ++cp) {
+    const ContactOf<Lanes>& c = ev.contacts[cp];
+    const auto field = [&](Lanes x, auto member) {
+      scatter(x, used, [&](std::size_t i, double v) { member(out[i].contacts[cp]) = v; });
+    };
+    field(c.px, [](ContactPointResult& r) -> double& { return r.position_m.x(); });
+    field(c.py, [](ContactPointResult& r) -> double& { return r.position_m.y(); });
+    field(c.vx, [](ContactPointResult& r) -> double& { return r.velocity_mps.x(); });
+    field(c.vy, [](ContactPointResult& r) -> double& { return r.velocity_mps.y(); });
+    field(c.fx, [](ContactPointResult& r) -> double& { return r.force_N.x(); });
+    field(c.fy, [](ContactPointResult& r) -> double& { return r.force_N.y(); });
+    field(c.normal_force_N, [](ContactPointResult& r) -> double& { return r.normal_force_N; });
+    field(c.tangential_force_N, [](ContactPointResult& r) -> double& { return r.tangential_force_N; });
+    field(c.nx, [](ContactPointResult& r) -> double& { return r.normal.x(); });
+    field(c.ny, [](ContactPointResult& r) -> double& { return r.normal.y(); });
+    field(c.tx, [](ContactPointResult& r) -> double& { return r.tangent.x(); });
+    field(c.ty, [](ContactPointResult& r) -> double& { return r.tangent.y(); });
+    scatter_mask(c.touching, used, [&](std::size_t i, bool v) { out[i].contacts[cp].touching = v; });
+    scatter_mask(c.sliding, used, [&](std::size_t i, bool v) { out[i].contacts[cp].sliding = v; });
+    scatter_mask(c.normal_damping, used,
+                 [&](std::size_t i, bool v) { out[i].contacts[cp].normal_damping = v; });
+    scatter_mask(c.tangential_damping, used,
+                 [&](std::size_t i, bool v) { out[i].contacts[cp].tangential_damping = v; });
+  }
+}
+
+}  // namespace
+
+void step_batch_target(const Model2d& model, const terrain::Profile* const* grounds,
+                       State2d* states, const Joint6* torques, std::size_t n,
+                       const IntegratorConfig& config, bool joint_limits, StepStatus* status,
+                       DynamicsEval* evals) {
+  for (std::size_t base = 0; base < n; base += kLanes) {
+    const std::size_t used = n - base < kLanes ? n - base : kLanes;
+    State2d* s = states + base;
+    // gather: lane i is walker base + i (the lanes beyond the end repeat the last walker; they
+    // are computed like it and never written back but as its own bits)
+    LaneGrounds ground;
+    alignas(64) double max_height[kLanes];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      ground.lane[i] = grounds[base + (i < used ? i : used - 1)];
+      max_height[i] = ground.lane[i]->max_height_m();
+    }
+    ground.max_height_m = load(max_height);
+    const LaneIndex walker = lane_index(used, stride_doubles<State2d>());
+    StateLanes lanes;
+    Lanes tau[kNumJoints];
+    lanes.t_s = gather(&s->t_s, walker);
+    for (int c = 0; c < kNumCoords; ++c) {
+      lanes.q[c] = gather(&s->q[c], walker);
+      lanes.qd[c] = gather(&s->qd[c], walker);
+    }
+    for (int cp = 0; cp < kNumContactPoints; ++cp) {
+      lanes.contacts[cp].in_contact = gather_mask(used, [&](std::size_t i) { return s[i].contacts[cp].in_contact; });
+      lanes.contacts[cp].anchor_x_m = gather(&s->contacts[cp].anchor_x_m, walker);
+    }
+    const LaneIndex torque_of = lane_index(used, stride_doubles<Joint6>());
+    for (int j = 0; j < kNumJoints; ++j) tau[j] = gather(&torques[base][j], torque_of);
+
+    // step
+    EvalLanes ev;
+    const LaneMask sane = first_order_step_t<Lanes>(model, &ground, lanes, tau, config, joint_limits, ev);
+
+    // scatter
+    scatter(lanes.t_s, &s->t_s, walker);
+    for (int c = 0; c < kNumCoords; ++c) {
+      scatter(lanes.q[c], &s->q[c], walker);
+      scatter(lanes.qd[c], &s->qd[c], walker);
+    }
+    for (int cp = 0; cp < kNumContactPoints; ++cp) {
+      scatter_mask(lanes.contacts[cp].in_contact, used, [&](std::size_t i, bool v) { s[i].contacts[cp].in_contact = v; });
+      scatter(lanes.contacts[cp].anchor_x_m, &s->contacts[cp].anchor_x_m, walker);
+    }
+    scatter_mask(sane, used, [&](std::size_t i, bool ok) {
+      status[base + i] = ok ? StepStatus::ok : StepStatus::diverged;
+    });
+    if (evals != nullptr) scatter_eval(ev, used, evals + base);
+  }
+}
+
+}  // namespace lrwalk::model2d::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include <stdexcept>
+#include <string>
+
+namespace lrwalk::model2d {
+
+HWY_EXPORT(step_batch_target);
+
+void step_batch(const core::SimdTarget& target, const Model2d& model,
+                std::span<const terrain::Profile* const> grounds, std::span<State2d> states,
+                std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
+                std::span<StepStatus> status, std::span<DynamicsEval> evals) {
+  const std::size_t n = states.size();
+  if (grounds.size() != n || torques.size() != n || status.size() != n ||
+      (!evals.empty() && evals.size() != n))
+    throw std::invalid_argument("step_batch: spans of different sizes");
+  for (const terrain::Profile* g : grounds)
+    if (g == nullptr) throw std::invalid_argument("step_batch: a walker without ground");
+  if (n == 0) return;
+  if (config.method == IntegratorMethod::rk4) {
+    for (std::size_t i = 0; i < n; ++i)
+      status[i] = step(model, grounds[i], states[i], torques[i], config, joint_limits,
+                       evals.empty() ? nullptr : &evals[i]);
+    return;
+  }
+  const auto fn = core::target_entry(HWY_DISPATCH_TABLE(step_batch_target), target.hwy_target);
+  if (fn == nullptr) throw std::invalid_argument("step_batch: target " + target.name + " not compiled");
+  fn(model, grounds.data(), states.data(), torques.data(), n, config, joint_limits, status.data(),
+     evals.empty() ? nullptr : evals.data());
+}
+
+}  // namespace lrwalk::model2d
+#endif  // HWY_ONCE

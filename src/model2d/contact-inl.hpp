@@ -1,0 +1,175 @@
+// Ground contact of a heel or toe point (paper Section 2.3) as one template over the lane type
+// (core/lanes.hpp): the scalar contact_force (contact.cpp), the scalar dynamics and the batched
+// step (batch.cpp) all use it. The law is documented in contact.hpp and docs/MODEL2D.md.
+// A Highway per-target header (core/hwy_lanes-inl.hpp).
+#if defined(LRWALK_MODEL2D_CONTACT_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef LRWALK_MODEL2D_CONTACT_INL_H_
+#undef LRWALK_MODEL2D_CONTACT_INL_H_
+#else
+#define LRWALK_MODEL2D_CONTACT_INL_H_
+#endif
+
+#include <cstddef>
+
+#include "lrwalk/core/hwy_lanes-inl.hpp"
+#include "lrwalk/model2d/contact.hpp"
+#include "lrwalk/terrain/profile.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace lrwalk::model2d::HWY_NAMESPACE {
+
+using namespace lrwalk::core::HWY_NAMESPACE;  // NOLINT: the lane vocabulary
+
+template <class T>
+using MaskOf = decltype(T() < T());
+
+/// The persistent state of one contact point in every lane (ContactPointState for double).
+template <class T>
+struct ContactStateOf {
+  MaskOf<T> in_contact;
+  T anchor_x_m;
+};
+
+/// ContactPointResult in every lane, as plain fields.
+template <class T>
+struct ContactOf {
+  T px, py, vx, vy;  ///< position, velocity
+  T fx, fy;          ///< ground force on the walker, world frame
+  T normal_force_N, tangential_force_N;
+  T nx, ny, tx, ty;  ///< terrain normal (up) and tangent (forward)
+  MaskOf<T> touching, sliding, normal_damping, tangential_damping;
+};
+
+template <class T>
+ContactOf<T> no_contact(T px, T py, T vx, T vy) {
+  const MaskOf<T> no = T(0.0) != T(0.0);
+  return {px, py, vx, vy, T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(1.0), T(1.0), T(0.0),
+          no, no, no, no};
+}
+
+inline void assign(ContactPointResult& out, const ContactOf<double>& c) {
+  out.position_m.x() = c.px;
+  out.position_m.y() = c.py;
+  out.velocity_mps.x() = c.vx;
+  out.velocity_mps.y() = c.vy;
+  out.force_N.x() = c.fx;
+  out.force_N.y() = c.fy;
+  out.normal_force_N = c.normal_force_N;
+  out.tangential_force_N = c.tangential_force_N;
+  out.normal.x() = c.nx;
+  out.normal.y() = c.ny;
+  out.tangent.x() = c.tx;
+  out.tangent.y() = c.ty;
+  out.touching = c.touching;
+  out.sliding = c.sliding;
+  out.normal_damping = c.normal_damping;
+  out.tangential_damping = c.tangential_damping;
+}
+template <class T>
+void assign(ContactOf<T>& out, const ContactOf<T>& c) {
+  out = c;
+}
+
+/// Height and slope of the ground under x in every lane.
+template <class T>
+struct GroundOf {
+  T height_m, slope;
+};
+
+// the ground of one walker: a profile
+inline GroundOf<double> ground_at(const terrain::Profile& g, double x, bool /*needed*/) {
+  const terrain::GroundPoint p = g.at(x);
+  return {p.height_m, p.slope};
+}
+inline double ground_height(const terrain::Profile& g, double x, bool /*needed*/) {
+  return g.height(x);
+}
+inline double ground_max_height(const terrain::Profile& g) { return g.max_height_m(); }
+
+/// The grounds of kLanes walkers, one profile per lane.
+struct LaneGrounds {
+  const terrain::Profile* lane[kLanes];
+  Lanes max_height_m;  ///< per lane
+};
+// looked up lane by lane where needed (elsewhere height 0, slope 0: unused)
+inline GroundOf<Lanes> ground_at(const LaneGrounds& g, Lanes x, LaneMask needed) {
+  alignas(64) double xs[kLanes], h[kLanes], s[kLanes];
+  store(x, xs);
+  const unsigned need = mask_bits(needed);
+  for (std::size_t i = 0; i < kLanes; ++i) {
+    const terrain::GroundPoint p =
+        (need >> i) & 1U ? g.lane[i]->at(xs[i]) : terrain::GroundPoint{0.0, 0.0};
+    h[i] = p.height_m;
+    s[i] = p.slope;
+  }
+  return {load(h), load(s)};
+}
+inline Lanes ground_height(const LaneGrounds& g, Lanes x, LaneMask needed) {
+  return ground_at(g, x, needed).height_m;
+}
+inline Lanes ground_max_height(const LaneGrounds& g) { return g.max_height_m; }
+
+/// Force on a point at (px, py) moving at (vx, vy), in the lanes where `active` holds (elsewhere:
+/// no contact, and with commit the point is marked off the ground). With commit the point's
+/// persistent state is updated (touch-down anchor, lift-off, anchor dragged while sliding).
+template <class T, class Ground>
+ContactOf<T> contact_force_t(const ContactParams& par, const Ground& ground, MaskOf<T> active,
+                             T px, T py, T vx, T vy, ContactStateOf<T>& state, bool commit) {
+  ContactOf<T> r = no_contact(px, py, vx, vy);
+  const MaskOf<T> never = r.touching;
+  MaskOf<T> touching = never;
+  if (any_lane(active)) {
+    const GroundOf<T> g = ground_at(ground, px, active);
+    // local frame of the ground segment under the point (level ground needs no square root:
+    // 1 / sqrt(1 + 0) is 1.0 exactly)
+    T inv_len = 1.0;
+    if (any_lane(g.slope != 0.0)) inv_len = 1.0 / sqrt(1.0 + g.slope * g.slope);
+    const T nx = -g.slope * inv_len, ny = inv_len;  // normal (up)
+    const T tx = inv_len, ty = g.slope * inv_len;   // tangent (forward)
+    r.nx = select(active, nx, r.nx);
+    r.ny = select(active, ny, r.ny);
+    r.tx = select(active, tx, r.tx);
+    r.ty = select(active, ty, r.ty);
+    // penetration depth perpendicular to the segment
+    const T depth = (g.height_m - py) * inv_len;
+    touching = active && depth > 0.0;
+    if (any_lane(touching)) {
+      // the point's foot on the ground surface (its projection along the normal)
+      const T surface_x = px + depth * nx;
+      // a point touching down anchors its tangential spring where it touched
+      const T anchor_x = select(state.in_contact, state.anchor_x_m, surface_x);
+      // normal: spring and damper, pushing only
+      const T vn = vx * nx + vy * ny;
+      T fn = par.k_N_per_m * depth - par.c_Ns_per_m * vn;
+      const MaskOf<T> normal_damping = par.c_Ns_per_m > 0.0 ? fn > 0.0 : never;
+      fn = select(fn < 0.0, T(0.0), fn);
+      // tangential: spring-damper to the anchor, Coulomb-capped
+      const T anchor_y = ground_height(ground, anchor_x, touching);
+      const T stretch = (px - anchor_x) * tx + (py - anchor_y) * ty;
+      const T vt = vx * tx + vy * ty;
+      const T ft_trial = -par.kt_N_per_m * stretch - par.ct_Ns_per_m * vt;
+      const MaskOf<T> stick = abs(ft_trial) <= par.mu_static * fn;
+      const T ft = select(stick, ft_trial, copysign(par.mu_kinetic * fn, ft_trial));
+      r.touching = touching;
+      r.sliding = touching && !stick;
+      r.normal_damping = touching && normal_damping;
+      r.tangential_damping = par.ct_Ns_per_m > 0.0 ? touching && stick : never;
+      r.normal_force_N = select(touching, fn, T(0.0));
+      r.tangential_force_N = select(touching, ft, T(0.0));
+      r.fx = select(touching, fn * nx + ft * tx, T(0.0));
+      r.fy = select(touching, fn * ny + ft * ty, T(0.0));
+      if (commit) {
+        // sliding: drag the anchor so that the spring alone gives the kinetic force
+        const T dragged = surface_x + ft / par.kt_N_per_m * tx;
+        state.anchor_x_m = select(touching, select(stick, anchor_x, dragged), state.anchor_x_m);
+      }
+    }
+  }
+  if (commit) state.in_contact = touching;
+  return r;
+}
+
+}  // namespace lrwalk::model2d::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // per-target include guard
