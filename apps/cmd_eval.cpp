@@ -25,10 +25,10 @@
 #include "lrwalk/parallel/evaluator.hpp"
 #include "lrwalk/parallel/mpi_cli.hpp"
 #include "lrwalk/parallel/mpi_evaluator.hpp"
-#include "lrwalk/terrain/generate2d.hpp"
 #include "lrwalk/trial/evaluate.hpp"
 #include "lrwalk/trial3d/eval_trial.hpp"
 #include "lrwalk/trial3d/trial3d.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::app {
 
@@ -91,11 +91,11 @@ int run_eval(const EvalArgs& a) {
   if (parallel::mpi::rank() > 0)
     return parallel::mpi::serve(
         [&a](const std::string&) {
-          return mpi_session(a, load_eval_trial(a, control::load_genotype(a.genotype).layout.model));
+          return mpi_session(a, load_eval_trial(a, walker::load_genotype(a.genotype).layout.model));
         },
         a.mpi);
   // load and validate everything before running or writing anything
-  const control::Genotype genotype = control::load_genotype(a.genotype);
+  const control::Genotype genotype = walker::load_genotype(a.genotype);
   const EvalTrial et = load_eval_trial(a, genotype.layout.model);
   const bool want_kinematics = !a.kinematics.empty();
   if (want_kinematics && (a.kinematics_trial < 0 || a.kinematics_trial >= a.terrains))
@@ -112,7 +112,7 @@ int run_eval(const EvalArgs& a) {
   mpi_info.useful_what = "trials (--terrains)";
   mpi_info.fault_hint = [] { return std::string("no output was written; run the command again"); };
   const auto evaluator = parallel::mpi::make_evaluator(mpi_session(a, et), mpi_info, a.mpi);
-  std::vector<parallel::EvalTask> tasks(static_cast<std::size_t>(a.terrains));
+  std::vector<trial::EvalTask> tasks(static_cast<std::size_t>(a.terrains));
   for (int i = 0; i < a.terrains; ++i)
     tasks[static_cast<std::size_t>(i)] =
         trial3d::eval_task(et, genotype, a.seed, static_cast<std::uint64_t>(i));

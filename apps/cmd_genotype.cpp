@@ -8,8 +8,9 @@
 #include "trial_model.hpp"
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/control/genotype_io.hpp"
-#include "lrwalk/model2d/sensors.hpp"
 #include "lrwalk/trial/calibrate.hpp"
+#include "lrwalk/trial/sensors.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::app {
 
@@ -23,7 +24,7 @@ struct CalibrateArgs {
 };
 
 int run_calibrate(const CalibrateArgs& a) {
-  const control::Genotype g = control::load_genotype(a.genotype);
+  const control::Genotype g = walker::load_genotype(a.genotype);
   if (g.layout.model != "2d")
     throw InputError(a.genotype, 0, "model",
                      "a 2D genotype (calibrate measures the 2D model's sensor ranges)",
@@ -59,7 +60,7 @@ struct PdArgs {
 };
 
 int run_pd_genotype(const PdArgs& a) {
-  const auto& l = model2d::sensor_layout();
+  const auto& l = trial::sensor_layout();
   auto six = [](const std::vector<double>& v, const char* name) {
     if (v.size() != 6)
       throw InputError("--" + std::string(name), 0, name, "6 values (one per network)",

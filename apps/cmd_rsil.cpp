@@ -7,7 +7,7 @@
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/evolve/rsil.hpp"
-#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/trial3d/sensors.hpp"
 
 namespace lrwalk::app {
@@ -23,7 +23,7 @@ struct RsilArgs {
 };
 
 int run_rsil(const RsilArgs& a) {
-  const auto& l = model2d::sensor_layout();
+  const auto& l = trial::sensor_layout();
   if (!a.table.empty() && !a.run_dirs.empty())
     throw InputError("--table", 0, "", "either run directories or --table FILE",
                      "both (" + std::to_string(a.run_dirs.size()) + " run directories)");

@@ -20,7 +20,7 @@ int run(int argc, char** argv) {
       "lrwalk: bipedal walking under linear reactive control (Solomon, Locascio & Hartmann "
       "2012).\nSimulate, evolve and evaluate walkers from YAML configs. See README.md and docs/."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("lrwalk 0.1.0") +
+  app.set_version_flag("--version", std::string("lrwalk " LRWALK_VERSION) +
                                         (mpi::built_with_mpi() ? " (MPI)" : ""));
   lrwalk::app::Command cmd;
   lrwalk::app::register_commands(app, cmd);

@@ -39,7 +39,7 @@ endif()
 set(LRWALK_PY_OUT "${CMAKE_CURRENT_BINARY_DIR}/lrwalk")
 file(GLOB LRWALK_PY_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 nanobind_add_module(_core NB_STATIC ${LRWALK_PY_BINDINGS})
-target_link_libraries(_core PRIVATE lrwalk_lib)
+target_link_libraries(_core PRIVATE ${LRWALK_MODULES})
 # nanobind is third-party: its headers are system headers to us, its sources build without our
 # warnings
 target_include_directories(_core SYSTEM PRIVATE "${nanobind_ROOT}/../include"
@@ -52,6 +52,12 @@ set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${LRWALK_PY_OUT
 file(GLOB LRWALK_PY_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/lrwalk
      ${CMAKE_CURRENT_SOURCE_DIR}/lrwalk/*.py ${CMAKE_CURRENT_SOURCE_DIR}/lrwalk/py.typed)
 file(MAKE_DIRECTORY "${LRWALK_PY_OUT}")
+# the data of a build of the project: links to the source tree's terrain presets and masks (a
+# wheel carries copies, LRWALK_PYTHON_DATA below; lrwalk/__init__.py points the library at them,
+# which finds no data beside the python executable: core/data_dir.hpp)
+file(MAKE_DIRECTORY "${LRWALK_PY_OUT}/data")
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/terrain" "${LRWALK_PY_OUT}/data/terrain" SYMBOLIC)
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/configs/masks" "${LRWALK_PY_OUT}/data/masks" SYMBOLIC)
 foreach(f ${LRWALK_PY_FILES})
   file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/lrwalk/${f}" "${LRWALK_PY_OUT}/${f}" SYMBOLIC)
 endforeach()
@@ -64,7 +70,7 @@ install(TARGETS _core LIBRARY DESTINATION lrwalk)
 install(FILES "${LRWALK_PY_OUT}/_core.pyi" DESTINATION lrwalk)
 
 # the wheel carries the terrain presets and mask files (lrwalk/__init__.py points the library at
-# them); a build of the project reads them from the source tree
+# them); a build of the project links them (above)
 option(LRWALK_PYTHON_DATA "Install terrain presets and masks with the Python module (wheels)" OFF)
 if(LRWALK_PYTHON_DATA)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/terrain/" DESTINATION lrwalk/data/terrain)

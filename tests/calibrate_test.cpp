@@ -5,12 +5,13 @@
 
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/trial/evaluate.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::trial {
 namespace {
 
 TEST(Calibrate, MeasuresRangesAndKeepsTheControllersBehaviour) {
-  const auto g = control::load_genotype(std::string(LRWALK_SOURCE_DIR) +
+  const auto g = walker::load_genotype(std::string(LRWALK_SOURCE_DIR) +
                                         "/configs/genotypes/stand_lpd.yaml");
   TrialConfig c;
   c.terrain.preset = "flat";
@@ -34,12 +35,12 @@ TEST(Calibrate, MeasuresRangesAndKeepsTheControllersBehaviour) {
   EXPECT_NEAR(a.distance_m, b.distance_m, 1e-6);
   EXPECT_NEAR(a.torque_cost_Nms, b.torque_cost_Nms, 1e-6 * a.torque_cost_Nms);
   // and it survives a file round trip
-  EXPECT_EQ(control::genotype_to_yaml(control::parse_genotype(control::genotype_to_yaml(cal.genotype), "m")),
+  EXPECT_EQ(control::genotype_to_yaml(walker::parse_genotype(control::genotype_to_yaml(cal.genotype), "m")),
             control::genotype_to_yaml(cal.genotype));
 }
 
 TEST(Calibrate, ReportsWhenEveryTrialFalls) {
-  const auto g = control::load_genotype(std::string(LRWALK_SOURCE_DIR) +
+  const auto g = walker::load_genotype(std::string(LRWALK_SOURCE_DIR) +
                                         "/configs/genotypes/step_lpd.yaml");
   TrialConfig c;
   c.time_cap_s = 3.0;

@@ -30,9 +30,11 @@
 #include "lrwalk/evolve/population.hpp"
 #include "lrwalk/evolve/pruning.hpp"
 #include "lrwalk/evolve/strategy.hpp"
-#include "lrwalk/model2d/sensors.hpp"
 #include "lrwalk/parallel/evaluator.hpp"
 #include "lrwalk/trial/evaluate.hpp"
+#include "lrwalk/trial/runner2d.hpp"
+#include "lrwalk/trial/sensors.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::evolve {
 namespace {
@@ -41,7 +43,7 @@ namespace fs = std::filesystem;
 using control::ConnectionMask;
 using control::Genotype;
 
-const control::ChannelLayout& L() { return model2d::sensor_layout(); }
+const control::ChannelLayout& L() { return trial::sensor_layout(); }
 constexpr int kNets = 6, kInputs = 16;
 
 std::string text(const Genotype& g) { return control::genotype_to_yaml(g); }
@@ -858,8 +860,8 @@ struct SimulatedCrash : std::runtime_error {
 };
 bool run(const ExperimentConfig& cfg, const fs::path& dir, bool resume, int threads,
          const RunHooks& hooks = {}) {
-  auto ev = threads == 0 ? parallel::make_serial_evaluator(cfg.trial)
-                         : parallel::make_openmp_evaluator(cfg.trial, threads);
+  auto ev = threads == 0 ? parallel::make_serial_evaluator(trial::make_trial2d_runner(cfg.trial))
+                         : parallel::make_openmp_evaluator(trial::make_trial2d_runner(cfg.trial), threads);
   std::atomic<bool> stop{false};
   Progress p;
   p.generation = [&](const GenerationRecord& r, double, double) {
@@ -931,7 +933,7 @@ TEST(EvolveRun, FollowsTheStagedPipeline) {
   EXPECT_EQ(csv(dir / "pruning.csv").rows.size(), static_cast<std::size_t>(rows["prune"]));
   for (const char* st : {"lpd", "fil", "prune", "post"}) {
     EXPECT_EQ(csv(dir / (std::string("final_") + st + ".csv")).rows.size(), 5u) << st;
-    const Genotype w = control::load_genotype((dir / (std::string("best_") + st + ".yaml")).string());
+    const Genotype w = walker::load_genotype((dir / (std::string("best_") + st + ".yaml")).string());
     EXPECT_TRUE(w.mask.has_all_local(L()));
     if (std::string(st) == "lpd") {
       EXPECT_TRUE(w.mask == ConnectionMask::lpd(L()));
@@ -1169,22 +1171,22 @@ std::map<long long, Genotype> last_stage_elites(const fs::path& dir) {
   std::map<long long, Genotype> m;
   for (std::size_t k = 0; k < ck["elites"].size(); ++k)
     m.emplace(ck["elite_generation"][k].as<long long>(),
-              control::parse_genotype(ck["elites"][k].as<std::string>(), "checkpoint elite"));
+              walker::parse_genotype(ck["elites"][k].as<std::string>(), "checkpoint elite"));
   return m;
 }
 
 TEST(EvolveRun, TournamentWinnerIsTheCandidateWithTheBestMean) {
   const fs::path& dir = reference_run();
   const ExperimentConfig cfg = tiny_config();
-  auto ev = parallel::make_serial_evaluator(cfg.trial);
+  auto ev = parallel::make_serial_evaluator(trial::make_trial2d_runner(cfg.trial));
   // the mean of a genotype on the tournament terrains of a stage
   const auto tournament_mean = [&](const Genotype& g, int stage) {
     const StageConfig& st = cfg.stages[stage];
-    std::vector<parallel::EvalTask> tasks;
+    std::vector<trial::EvalTask> tasks;
     for (int j = 0; j < st.tournament.terrains; ++j)
       tasks.push_back({&g,
                        {kSeed, static_cast<std::uint64_t>(stage), static_cast<std::uint64_t>(j),
-                        static_cast<std::uint64_t>(parallel::TerrainKind::tournament)},
+                        static_cast<std::uint64_t>(trial::TerrainKind::tournament)},
                        st.torque_budget_Nms});
     std::vector<trial::TrialOutcome> out(tasks.size());
     ev->evaluate(tasks, out);
@@ -1199,15 +1201,15 @@ TEST(EvolveRun, TournamentWinnerIsTheCandidateWithTheBestMean) {
     const int c_mean = t.col("mean_fitness_m");
     double best = -1e300;
     for (const auto& r : t.rows) best = std::max(best, std::stod(r[c_mean]));
-    const Genotype winner = control::load_genotype((dir / ("best_" + name + ".yaml")).string());
+    const Genotype winner = walker::load_genotype((dir / ("best_" + name + ".yaml")).string());
     EXPECT_EQ(tournament_mean(winner, s), best) << name;
     EXPECT_EQ(summary["stages"][name]["tournament_mean_fitness_m"].as<double>(), best) << name;
     // the winner on the final terrains is what final_<stage>.csv holds
-    std::vector<parallel::EvalTask> ft;
+    std::vector<trial::EvalTask> ft;
     for (int j = 0; j < 5; ++j)
       ft.push_back({&winner,
                     {kSeed, static_cast<std::uint64_t>(s), static_cast<std::uint64_t>(j),
-                     static_cast<std::uint64_t>(parallel::TerrainKind::final)},
+                     static_cast<std::uint64_t>(trial::TerrainKind::final)},
                     cfg.stages[s].torque_budget_Nms});
     std::vector<trial::TrialOutcome> fo(ft.size());
     ev->evaluate(ft, fo);
@@ -1239,7 +1241,7 @@ TEST(EvolveRun, TournamentWinnerIsTheCandidateWithTheBestMean) {
 class RecordingEvaluator final : public parallel::Evaluator {
  public:
   struct Call {
-    std::vector<parallel::EvalTask> tasks;  // genotype pointers are not kept
+    std::vector<trial::EvalTask> tasks;  // genotype pointers are not kept
     std::vector<Genotype> genotypes;
     std::vector<double> fitness;
   };
@@ -1251,15 +1253,15 @@ class RecordingEvaluator final : public parallel::Evaluator {
     const std::size_t h = std::hash<std::string>{}(text(g)) ^ (salt * 0x9e3779b97f4a7c15ULL);
     return static_cast<double>(h % 1000003) / 1000003.0;
   }
-  void evaluate(std::span<const parallel::EvalTask> tasks,
+  void evaluate(std::span<const trial::EvalTask> tasks,
                 std::span<trial::TrialOutcome> out) override {
     Call c;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       c.tasks.push_back(tasks[i]);
       c.genotypes.push_back(*tasks[i].genotype);
       trial::TrialOutcome o;
-      const auto kind = static_cast<parallel::TerrainKind>(tasks[i].terrain_key[3]);
-      o.fitness_m = kind == parallel::TerrainKind::evolution
+      const auto kind = static_cast<trial::TerrainKind>(tasks[i].terrain_key[3]);
+      o.fitness_m = kind == trial::TerrainKind::evolution
                         ? base(static_cast<long long>(tasks[i].terrain_key[1])) +
                               1e-3 * jitter(*tasks[i].genotype, 0)
                         : jitter(*tasks[i].genotype, tasks[i].terrain_key[2] + 1);
@@ -1327,10 +1329,10 @@ TEST(EvolveRun, EveryGenerationIsMadeByThePapersOperators) {
   // tournament call and a final-terrains call
   std::vector<const RecordingEvaluator::Call*> gens, tourn, finals;
   for (const auto& c : ev.calls) {
-    const auto kind = static_cast<parallel::TerrainKind>(c.tasks[0].terrain_key[3]);
+    const auto kind = static_cast<trial::TerrainKind>(c.tasks[0].terrain_key[3]);
     for (const auto& t : c.tasks) ASSERT_EQ(t.terrain_key[3], c.tasks[0].terrain_key[3]);
-    (kind == parallel::TerrainKind::evolution ? gens
-     : kind == parallel::TerrainKind::tournament ? tourn : finals).push_back(&c);
+    (kind == trial::TerrainKind::evolution ? gens
+     : kind == trial::TerrainKind::tournament ? tourn : finals).push_back(&c);
   }
   ASSERT_EQ(gens.size(), stage_of.size());
   ASSERT_EQ(tourn.size(), 4u);
@@ -1352,7 +1354,7 @@ TEST(EvolveRun, EveryGenerationIsMadeByThePapersOperators) {
   // the winners, as written
   std::vector<Genotype> winners;
   for (const auto& st : cfg.stages)
-    winners.push_back(control::load_genotype((dir / ("best_" + st.name + ".yaml")).string()));
+    winners.push_back(walker::load_genotype((dir / ("best_" + st.name + ".yaml")).string()));
 
   // generation 0: the PD-initialised LPD population
   const auto pd = pd_lpd_population(L(), cfg.pd_population, 12, kSeed);

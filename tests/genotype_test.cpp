@@ -10,12 +10,13 @@
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/error.hpp"
 #include "lrwalk/core/rng.hpp"
-#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/trial/sensors.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::control {
 namespace {
 
-const ChannelLayout& L() { return model2d::sensor_layout(); }
+const ChannelLayout& L() { return trial::sensor_layout(); }
 
 Genotype random_genotype(const ConnectionMask& mask, OutputMode out, std::uint64_t seed) {
   Genotype g = Genotype::zeros(L(), mask, out, true);
@@ -29,10 +30,10 @@ TEST(Mask, LpdHasLocalAngleRateAndBiasOnly) {
   const auto m = ConnectionMask::lpd(L());
   EXPECT_EQ(m.count(), 18);  // 6 networks x 3, the paper's 43 = 18 + 18 + 6 + 1 parameters
   EXPECT_EQ(m.count_nonlocal(L()), 0);
-  EXPECT_TRUE(m(model2d::kUpperBody, model2d::kPhiB));
-  EXPECT_TRUE(m(model2d::kInterLeg, model2d::kDPhiIl));
-  EXPECT_TRUE(m(model2d::kSwingAnkle, model2d::kBias));
-  EXPECT_FALSE(m(model2d::kUpperBody, model2d::kPhiIl));
+  EXPECT_TRUE(m(trial::kUpperBody, trial::kPhiB));
+  EXPECT_TRUE(m(trial::kInterLeg, trial::kDPhiIl));
+  EXPECT_TRUE(m(trial::kSwingAnkle, trial::kBias));
+  EXPECT_FALSE(m(trial::kUpperBody, trial::kPhiIl));
 }
 
 TEST(Mask, FilHasEverything) {
@@ -62,7 +63,7 @@ TEST(Genotype, MaskedWeightsAreZeroAndCheckRefusesOtherwise) {
       if (!g.mask(n, i)) {
         EXPECT_EQ(g.w_walk(n, i), 0.0);
       }
-  g.w_walk(0, model2d::kPhiIl) = 1e-9;
+  g.w_walk(0, trial::kPhiIl) = 1e-9;
   EXPECT_THROW(g.check(), std::invalid_argument);
 }
 
@@ -83,7 +84,7 @@ TEST(Normalisation, RenormalisingWeightsKeepsTheTorques) {
   for (int trial = 0; trial < 50; ++trial) {
     std::array<double, 16> raw{};
     for (auto& s : raw) s = rng.uniform(-2, 2);
-    raw[model2d::kBias] = 1.0;
+    raw[trial::kBias] = 1.0;
     std::array<double, 6> ta{}, tb{};
     const double t = rng.uniform(0, 3);
     a.compute(t, raw, ta);
@@ -106,7 +107,7 @@ TEST(GenotypeFile, RoundTripsBitExactly) {
   for (auto out : {OutputMode::torque, OutputMode::angle}) {
     Genotype g = random_genotype(ConnectionMask::fil(L()), out, 5);
     g.t_init_s = 1.0 / 3.0;
-    const Genotype back = parse_genotype(genotype_to_yaml(g), "mem");
+    const Genotype back = walker::parse_genotype(genotype_to_yaml(g), "mem");
     EXPECT_EQ(genotype_to_yaml(back), genotype_to_yaml(g));
     EXPECT_EQ(back.w_walk, g.w_walk);
     EXPECT_EQ(back.w_init, g.w_init);
@@ -118,7 +119,7 @@ TEST(GenotypeFile, RoundTripsBitExactly) {
 
 std::string error_of(const std::string& text) {
   try {
-    parse_genotype(text, "g.yaml");
+    walker::parse_genotype(text, "g.yaml");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -156,8 +157,8 @@ TEST(GenotypeFile, ErrorsNameLineKeyExpectedAndActual) {
 
 TEST(MaskFile, ReadsTable3LayoutAndRoundTrips) {
   ConnectionMask m = ConnectionMask::lpd(L());
-  m.set(model2d::kStanceAnkle, model2d::kPhiB, true);
-  m.set(model2d::kInterLeg, model2d::kDPhiKSw, true);
+  m.set(trial::kStanceAnkle, trial::kPhiB, true);
+  m.set(trial::kInterLeg, trial::kDPhiKSw, true);
   const auto path = std::filesystem::temp_directory_path() / "lrwalk_mask_test.yaml";
   std::ofstream(path) << mask_to_yaml(m, L(), "test mask");
   EXPECT_EQ(load_mask(path.string(), L()), m);
@@ -182,7 +183,7 @@ TEST(AngleOutput, PdTowardsTheDesiredAngleWithZeroReferenceVelocity) {
   Rng rng(StreamPurpose::test, {12});
   std::array<double, 16> raw{};
   for (auto& s : raw) s = rng.uniform(-1, 1);
-  raw[model2d::kBias] = 1.0;
+  raw[trial::kBias] = 1.0;
   std::array<double, 6> tau{};
   c.compute(5.0, raw, tau);
   std::array<double, 6> expect{};

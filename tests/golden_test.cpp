@@ -11,6 +11,7 @@
 #include "lrwalk/parallel/evaluator.hpp"
 #include "lrwalk/trial/evaluate.hpp"
 #include "lrwalk/trial3d/trial3d.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk {
 namespace {
@@ -34,7 +35,7 @@ const std::string kRoot = LRWALK_SOURCE_DIR;
 //   --set model.hip_limit.kd=5 (and knee 300/15, ankle 5/0.25) (trials 0, 1, 2): the session-1
 // winner, evolved and pinned with Table 2's joint-limit gains as printed
 TEST(Golden, PaperLpdWinnerOnPaperTerrain) {
-  const auto g = control::load_genotype(kRoot + "/docs/results/paper_lpd_winner_seed1.yaml");
+  const auto g = walker::load_genotype(kRoot + "/docs/results/paper_lpd_winner_seed1.yaml");
   const auto cfg = trial::load_trial_config(
       "", {"model.hip_limit.kp=100", "model.hip_limit.kd=5", "model.knee_limit.kp=300",
            "model.knee_limit.kd=15", "model.ankle_limit.kp=5", "model.ankle_limit.kd=0.25"});
@@ -59,7 +60,7 @@ TEST(Golden, ShippedPaper2dLpdWinners) {
       {26.17246795689904, 3000.003869135988, 15.58259999999036, trial::EndReason::budget}};
   for (const auto& [file, golden] : {std::pair{"lpd_seed2.yaml", seed2}, std::pair{"lpd_seed3.yaml", seed3}}) {
     SCOPED_TRACE(file);
-    const auto g = control::load_genotype(kRoot + "/configs/genotypes/paper2d/" + file);
+    const auto g = walker::load_genotype(kRoot + "/configs/genotypes/paper2d/" + file);
     const auto out = trial::evaluate_on_terrains(g, trial::TrialConfig{}, 5, 3, 2);
     for (int i = 0; i < 3; ++i) expect_golden(out[static_cast<std::size_t>(i)], golden[i], i);
   }
@@ -68,7 +69,7 @@ TEST(Golden, ShippedPaper2dLpdWinners) {
 // lrwalk eval configs/genotypes/flame_lpd.yaml -c configs/trial/paper3d.yaml -n 3 --seed 5
 //   --set time_cap=8
 TEST(Golden, FlameBootstrapOnSlightlyRoughTerrain) {
-  const auto g = control::load_genotype(kRoot + "/configs/genotypes/flame_lpd.yaml");
+  const auto g = walker::load_genotype(kRoot + "/configs/genotypes/flame_lpd.yaml");
   auto cfg = trial3d::load_trial3d_config(kRoot + "/configs/trial/paper3d.yaml", {"time_cap=8"});
   const auto runner = trial3d::make_trial3d_runner(cfg);
   const Golden golden[] = {
@@ -77,7 +78,7 @@ TEST(Golden, FlameBootstrapOnSlightlyRoughTerrain) {
       {9.613882568515834, 247.6270409397254, 5.79600000000027, trial::EndReason::flight}};
   runner->prepare_thread();
   for (int i = 0; i < 3; ++i) {
-    const parallel::EvalTask t{&g, {5, static_cast<std::uint64_t>(i), 0, 0}, cfg.torque_budget_Nms,
+    const trial::EvalTask t{&g, {5, static_cast<std::uint64_t>(i), 0, 0}, cfg.torque_budget_Nms,
                                0, 1.0, 2};
     expect_golden(runner->run(t), golden[i], i);
   }

@@ -19,13 +19,14 @@
 #include <vector>
 
 #include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/walker/walker.hpp"
 #include "lrwalk/core/config.hpp"
 #include "lrwalk/core/error.hpp"
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/evolve/experiment.hpp"
 #include "lrwalk/evolve/rsil.hpp"
 #include "lrwalk/model2d/params.hpp"
-#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/model3d/params.hpp"
 #include "lrwalk/sim/simulation.hpp"
 #include "lrwalk/terrain/presets.hpp"
@@ -48,7 +49,7 @@ struct Subject {
 
 std::vector<Subject> subjects() {
   const auto experiment = [](const std::string& p) { (void)evolve::load_experiment_config(p); };
-  const auto genotype = [](const std::string& p) { (void)control::load_genotype(p); };
+  const auto genotype = [](const std::string& p) { (void)walker::load_genotype(p); };
   const auto preset2d = [](const std::string& p) { (void)terrain::load_terrain_preset(p); };
   const auto preset3d = [](const std::string& p) { (void)terrain::load_heightfield_preset(p); };
   const auto simulation = [](const std::string& p) { (void)sim::load_simulation_config(p); };
@@ -69,7 +70,7 @@ std::vector<Subject> subjects() {
       {"configs/genotypes/step_lpd.yaml", genotype},
       {"configs/genotypes/flame_lpd.yaml", genotype},
       {"configs/masks/paper_rsil.yaml",
-       [](const std::string& p) { (void)control::load_mask(p, model2d::sensor_layout()); }},
+       [](const std::string& p) { (void)control::load_mask(p, trial::sensor_layout()); }},
       {"configs/masks/paper_sil3d.yaml",
        [](const std::string& p) { (void)control::load_mask(p, trial3d::sensor_layout()); }},
       {"configs/models/human2d.yaml",
@@ -81,7 +82,7 @@ std::vector<Subject> subjects() {
       {"terrain/tournament_3d.yaml", preset3d},
       {"terrain/rough_max.yaml", preset3d},
       {"docs/paper-results.yaml",
-       [](const std::string& p) { (void)evolve::read_survival_table(p, model2d::sensor_layout()); }},
+       [](const std::string& p) { (void)evolve::read_survival_table(p, trial::sensor_layout()); }},
   };
 }
 

@@ -18,10 +18,12 @@
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/evolve/population.hpp"
-#include "lrwalk/model2d/sensors.hpp"
 #include "lrwalk/parallel/mpi_evaluator.hpp"
 #include "lrwalk/parallel/mpi_wire.hpp"
+#include "lrwalk/trial/runner2d.hpp"
+#include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/trial/trial.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::parallel {
 namespace {
@@ -46,8 +48,8 @@ void expect_same_bits(const std::vector<double>& a, const std::vector<double>& b
 
 // a FIL genotype with many random weights, centred on the shipped walker
 std::vector<control::Genotype> random_genotypes(int count) {
-  const auto& layout = model2d::sensor_layout();
-  const auto centre = control::load_genotype(std::string(LRWALK_SOURCE_DIR) +
+  const auto& layout = trial::sensor_layout();
+  const auto centre = walker::load_genotype(std::string(LRWALK_SOURCE_DIR) +
                                              "/tests/data/mpi_walker.yaml");
   return evolve::bootstrap_population(centre, control::ConnectionMask::fil(layout), "fil", 0.3,
                                       count, 11, 1, false);
@@ -62,7 +64,7 @@ TEST(MpiWire, GenotypeYamlRoundTripIsBitExact) {
   for (Eigen::Index i = 0; i < g.w_walk.size() && k < static_cast<int>(odd.size()); ++i)
     if (g.w_walk.data()[i] != 0.0) g.w_walk.data()[i] = odd[static_cast<std::size_t>(k++)];
   for (const auto& a : genotypes) {
-    const control::Genotype b = control::parse_genotype(control::genotype_to_yaml(a), "test");
+    const control::Genotype b = walker::parse_genotype(control::genotype_to_yaml(a), "test");
     expect_same_bits(a.w_walk, b.w_walk, "w_walk");
     expect_same_bits(a.w_init, b.w_init, "w_init");
     expect_same_bits(a.learning_rate, b.learning_rate, "learning_rate");
@@ -213,7 +215,7 @@ TEST(MpiEvaluator, OneProcessGivesTheSerialOutcomes) {
   EXPECT_EQ(mpi::size(), 1);
   trial::TrialConfig cfg;
   cfg.time_cap_s = 2;
-  const auto runner = make_trial2d_runner(cfg);
+  const auto runner = trial::make_trial2d_runner(cfg);
   const auto genotypes = random_genotypes(4);
   std::vector<EvalTask> tasks;
   for (std::uint64_t i = 0; i < 8; ++i)

@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "lrwalk/control/genotype_io.hpp"
-#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/trial/sensors.hpp"
 
 namespace lrwalk::evolve {
 namespace {
 
 const std::string kSource = LRWALK_SOURCE_DIR;
-const control::ChannelLayout& L() { return model2d::sensor_layout(); }
+const control::ChannelLayout& L() { return trial::sensor_layout(); }
 
 TEST(Rsil, PapersTable3GivesThePapersReducedMask) {
   const auto table = read_survival_table(kSource + "/docs/paper-results.yaml", L());
@@ -38,15 +38,15 @@ TEST(Rsil, ShippedPaperMaskIsTheThresholdAnalysisResult) {
 TEST(Rsil, FrequenciesOverRunsAndTheThresholdIsInclusive) {
   // 5 runs: one connection kept in 4 (80%), another in 3 (60%)
   std::vector<control::ConnectionMask> masks(5, control::ConnectionMask::lpd(L()));
-  for (int r = 0; r < 4; ++r) masks[r].set(model2d::kStanceAnkle, model2d::kPhiB, true);
-  for (int r = 0; r < 3; ++r) masks[r].set(model2d::kInterLeg, model2d::kPhiKSw, true);
+  for (int r = 0; r < 4; ++r) masks[r].set(trial::kStanceAnkle, trial::kPhiB, true);
+  for (int r = 0; r < 3; ++r) masks[r].set(trial::kInterLeg, trial::kPhiKSw, true);
   const auto t = survival_frequencies(masks);
   EXPECT_EQ(t.runs, 5);
-  EXPECT_DOUBLE_EQ(t.frequency[model2d::kStanceAnkle][model2d::kPhiB], 0.8);
-  EXPECT_DOUBLE_EQ(t.frequency[model2d::kUpperBody][model2d::kBias], 1.0);
+  EXPECT_DOUBLE_EQ(t.frequency[trial::kStanceAnkle][trial::kPhiB], 0.8);
+  EXPECT_DOUBLE_EQ(t.frequency[trial::kUpperBody][trial::kBias], 1.0);
   const auto m = threshold_mask(t, L(), 0.8);
-  EXPECT_TRUE(m(model2d::kStanceAnkle, model2d::kPhiB));
-  EXPECT_FALSE(m(model2d::kInterLeg, model2d::kPhiKSw));
+  EXPECT_TRUE(m(trial::kStanceAnkle, trial::kPhiB));
+  EXPECT_FALSE(m(trial::kInterLeg, trial::kPhiKSw));
   EXPECT_EQ(m.count_nonlocal(L()), 1);
 }
 

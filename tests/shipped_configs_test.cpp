@@ -7,6 +7,7 @@
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/evolve/experiment.hpp"
 #include "lrwalk/trial/trial.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::evolve {
 namespace {
@@ -78,7 +79,7 @@ TEST(ShippedConfigs, Paper3dPipelineHasThePapersStages) {
     EXPECT_EQ(sil.torque_budget_Nms, 1000);         // C_tau = 1000 N m s
     EXPECT_FALSE(sil.strategy.elitism);             // no elitism in 3D
     EXPECT_EQ(sil.strategy.sigma, 0.005);           // as in 2D FIL
-    EXPECT_EQ(control::load_genotype(sil.bootstrap_from).layout.model, "3d");
+    EXPECT_EQ(walker::load_genotype(sil.bootstrap_from).layout.model, "3d");
     const auto& rough = c.stages[1];
     EXPECT_EQ(rough.init, StageInit::carry);
     ASSERT_TRUE(rough.roughness.has_value());

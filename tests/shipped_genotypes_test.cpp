@@ -3,6 +3,7 @@
 
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/trial/evaluate.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::trial {
 namespace {
@@ -10,7 +11,7 @@ namespace {
 const std::string kDir = std::string(LRWALK_SOURCE_DIR) + "/configs/genotypes/";
 
 TEST(ShippedGenotypes, StandLpdStandsOnFlatGroundForTheWholeTimeCap) {
-  const auto g = control::load_genotype(kDir + "stand_lpd.yaml");
+  const auto g = walker::load_genotype(kDir + "stand_lpd.yaml");
   EXPECT_EQ(g.mask_name, "lpd");
   TrialConfig c;
   c.terrain.preset = "flat";
@@ -26,7 +27,7 @@ TEST(ShippedGenotypes, StandLpdStandsOnFlatGroundForTheWholeTimeCap) {
 }
 
 TEST(ShippedGenotypes, StepLpdTakesOneRealStepByGaitInitiation) {
-  const auto g = control::load_genotype(kDir + "step_lpd.yaml");
+  const auto g = walker::load_genotype(kDir + "step_lpd.yaml");
   EXPECT_TRUE(g.gait_initiation);
   TrialConfig c;  // paper2d terrain: the first step lands on the flat start
   const auto out = evaluate_on_terrains(g, c, 1, 4, 2);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/walker/walker.hpp"
 #include "lrwalk/trial/evaluate.hpp"
 
 namespace lrwalk::trial {
@@ -26,7 +27,7 @@ struct HipSink final : KinematicsSink {
 };
 
 TEST(Trial2dStepper, DrivenByTheControllerItIsRunTrial) {
-  const auto g = control::load_genotype(std::string(LRWALK_SOURCE_DIR) +
+  const auto g = walker::load_genotype(std::string(LRWALK_SOURCE_DIR) +
                                         "/docs/results/paper_lpd_winner_seed1.yaml");
   TrialConfig cfg;
   cfg.torque_budget_Nms = 300;

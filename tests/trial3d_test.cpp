@@ -7,10 +7,11 @@
 
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/error.hpp"
-#include "lrwalk/model2d/sensors.hpp"
 #include "lrwalk/parallel/evaluator.hpp"
+#include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/trial3d/sensors.hpp"
 #include "lrwalk/trial3d/trial3d.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::trial3d {
 namespace {
@@ -138,7 +139,7 @@ TEST(Trial3dSensors, NetworkOutputsMapToMirroredActuatorsOnTheOtherFoot) {
 }
 
 TEST(Trial3dMask, SilMaskKeepsTheSharedNetworksAndAddsTheAdductionInputs) {
-  const auto& l2 = model2d::sensor_layout();
+  const auto& l2 = trial::sensor_layout();
   const auto& l3 = sensor_layout();
   const auto m2 = control::mask_by_name("paper_rsil", l2);
   const auto m3 = sil3d_mask(m2);
@@ -188,7 +189,7 @@ void expect_same(const trial::TrialOutcome& a, const trial::TrialOutcome& b) {
 }
 
 TEST(Trial3dRun, RejectsATwoDimensionalController) {
-  const auto& l2 = model2d::sensor_layout();
+  const auto& l2 = trial::sensor_layout();
   const auto g = control::Genotype::zeros(l2, control::ConnectionMask::lpd(l2),
                                           control::OutputMode::torque, false);
   const Trial3dConfig cfg;
@@ -215,7 +216,7 @@ TEST(Trial3dRun, TheSameTrialGivesTheSameBitsOnOneOrTwoThreads) {
   cfg.time_cap_s = 2.0;
   const auto runner = make_trial3d_runner(cfg, {"tournament_3d"});
   const control::Genotype g = pd_genotype();
-  std::vector<parallel::EvalTask> tasks;
+  std::vector<trial::EvalTask> tasks;
   for (std::uint64_t i = 0; i < 6; ++i)
     tasks.push_back({&g, {5, 0, i, 0}, 1000.0, static_cast<int>(i % 2), 1.0});
   std::vector<trial::TrialOutcome> one(tasks.size()), two(tasks.size());
@@ -235,14 +236,14 @@ TEST(Trial3dRun, TheSameTrialGivesTheSameBitsOnOneOrTwoThreads) {
 // grace (fall.max_flight) lets the same trajectory go on through contact losses of a few steps,
 // so it never ends earlier, and on some terrain of the shipped walker it ends later.
 TEST(Trial3dRun, FlightGraceOnlyEverLengthensATrial) {
-  const control::Genotype g = control::load_genotype(std::string(LRWALK_SOURCE_DIR) +
+  const control::Genotype g = walker::load_genotype(std::string(LRWALK_SOURCE_DIR) +
                                                      "/configs/genotypes/flame_lpd.yaml");
   Trial3dConfig strict, grace;
   strict.fall.max_flight_s = 0.0;
   strict.time_cap_s = grace.time_cap_s = 8.0;
   int strict_flights = 0, lengthened = 0;
   for (std::uint64_t i = 0; i < 8; ++i) {
-    parallel::EvalTask t{&g, {1, i, 0, 0}, 1000.0, 0, 1.0, 2};
+    trial::EvalTask t{&g, {1, i, 0, 0}, 1000.0, 0, 1.0, 2};
     const auto ground = task_heightfield(strict, "slightly_rough", t);
     const control::LinearReactiveController c(g);
     const auto a = run_trial3d(c, ground, strict), b = run_trial3d(c, ground, grace);
@@ -257,7 +258,7 @@ TEST(Trial3dRun, FlightGraceOnlyEverLengthensATrial) {
 
 TEST(Trial3dRun, RoughnessZeroIsFlatGround) {
   const Trial3dConfig cfg;
-  parallel::EvalTask t;
+  trial::EvalTask t;
   t.terrain_key = {1, 2, 3, 0};
   t.roughness = 0.0;
   const auto flat = task_heightfield(cfg, "rough_max", t);

@@ -18,8 +18,8 @@
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/error.hpp"
 #include "lrwalk/core/rng.hpp"
-#include "lrwalk/model2d/sensors.hpp"
 #include "lrwalk/trial/evaluate.hpp"
+#include "lrwalk/trial/sensors.hpp"
 
 namespace lrwalk::trial {
 namespace {

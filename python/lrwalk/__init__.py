@@ -21,7 +21,7 @@ import numpy as np
 import numpy.typing as npt
 
 # a wheel (pip install .) carries the terrain presets and mask files; a build of the project
-# reads them from its source tree
+# links its source tree's there (python/CMakeLists.txt)
 _DATA = os.path.join(os.path.dirname(__file__), "data")
 if os.path.isdir(_DATA):
     os.environ.setdefault("LRWALK_TERRAIN_DIR", os.path.join(_DATA, "terrain"))

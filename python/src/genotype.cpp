@@ -15,6 +15,7 @@
 #include "bindings.hpp"
 #include "lrwalk/control/genotype.hpp"
 #include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::py {
 
@@ -58,11 +59,11 @@ void bind_genotype(nb::module_& m) {
                        "initiation, learning rates (control/genotype.hpp). Load one with "
                        "Genotype.load(path).")
       .def_static("load",
-                  [](const std::filesystem::path& path) { return control::load_genotype(path.string()); },
+                  [](const std::filesystem::path& path) { return walker::load_genotype(path.string()); },
                   nb::arg("path"),
                   "Loads and validates a genotype file (YAML). Raises InputError naming file, "
                   "line and key.")
-      .def_static("from_yaml", &control::parse_genotype, nb::arg("text"),
+      .def_static("from_yaml", &walker::parse_genotype, nb::arg("text"),
                   nb::arg("name") = "<string>",
                   "Parses genotype YAML text (name is used in error messages).")
       .def("to_yaml", &control::genotype_to_yaml,

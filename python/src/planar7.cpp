@@ -18,8 +18,8 @@
 
 #include "bindings.hpp"
 #include "lrwalk/control/genotype.hpp"
-#include "lrwalk/model2d/sensors.hpp"
 #include "lrwalk/trial/evaluate.hpp"
+#include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/trial/stepper.hpp"
 
 namespace lrwalk::py {
@@ -27,7 +27,7 @@ namespace lrwalk::py {
 namespace {
 
 using model2d::Joint6;
-using model2d::kBias;
+using trial::kBias;
 using model2d::kNumJoints;
 
 // the observed channels: every input of the 2D layout but the bias
@@ -40,7 +40,7 @@ class Planar7Batch {
       : cfg_(trial::load_trial_config(config, overrides)),
         model_(model2d::make_model(cfg_.model)),
         params_(trial::trial_terrain_params(cfg_)),
-        norm_(control::Normalisation::defaults(model2d::sensor_layout())),
+        norm_(control::Normalisation::defaults(trial::sensor_layout())),
         frame_skip_(frame_skip),
         max_torque_Nm_(max_torque_Nm),
         threads_(threads > 0 ? threads : omp_get_max_threads()),
@@ -189,7 +189,7 @@ class Planar7Batch {
 
 void bind_planar7(nb::module_& m) {
   m.def("planar7_observation_names", [] {
-    const auto& inputs = model2d::sensor_layout().inputs;
+    const auto& inputs = trial::sensor_layout().inputs;
     return std::vector<std::string>(inputs.begin(), inputs.begin() + kNumObs);
   }, "The names of the observed channels (the 2D layout's inputs but the bias), in order.");
   nb::class_<Planar7Batch>(m, "Planar7Batch",

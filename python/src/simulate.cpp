@@ -103,7 +103,7 @@ void bind_simulate(nb::module_& m) {
           if (every < 1) throw std::invalid_argument("simulate: every must be >= 1");
           const trial3d::EvalTrial et =
               trial3d::load_eval_trial(genotype.layout.model, config, overrides);
-          const parallel::EvalTask task = trial3d::eval_task(et, genotype, seed, trial_index);
+          const trial::EvalTask task = trial3d::eval_task(et, genotype, seed, trial_index);
           Sink2d sink2d(every);
           Sink3d sink3d(every);
           trial::TrialOutcome outcome;

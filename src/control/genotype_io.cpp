@@ -7,17 +7,10 @@
 #include <stdexcept>
 
 #include "lrwalk/core/config.hpp"
+#include "lrwalk/core/data_dir.hpp"
 #include "lrwalk/core/io.hpp"
-#include "lrwalk/model2d/sensors.hpp"
-#include "lrwalk/trial3d/sensors.hpp"
 
 namespace lrwalk::control {
-
-const ChannelLayout& layout_for_model(const std::string& model) {
-  if (model == "2d") return model2d::sensor_layout();
-  if (model == "3d") return trial3d::sensor_layout();
-  throw std::invalid_argument("unknown model '" + model + "' (known: 2d, 3d)");
-}
 
 namespace {
 
@@ -102,14 +95,14 @@ void read_weights(const Reader& r, const YAML::Node& node, const std::string& pa
 
 std::filesystem::path masks_dir() {
   if (const char* d = std::getenv("LRWALK_MASK_DIR")) return d;
-  return std::filesystem::path(LRWALK_SOURCE_DIR) / "configs" / "masks";
+  return data_path("configs/masks");
 }
 
 std::string fmt(double x) { return format_double(x); }
 
 }  // namespace
 
-Genotype parse_genotype(const std::string& text, const std::string& name) {
+Genotype parse_genotype(const std::string& text, const std::string& name, KnownLayouts layouts) {
   const YamlDoc doc = parse_yaml_text(text, name);
   const Reader r{doc};
   const YAML::Node& root = doc.root;
@@ -125,11 +118,12 @@ Genotype parse_genotype(const std::string& text, const std::string& name) {
            "format version " + std::to_string(kFormatVersion), detail::node_text(version));
   const std::string model = root["model"].IsDefined() ? r.text(root["model"], "model") : "2d";
   const ChannelLayout* layout = nullptr;
-  try {
-    layout = &layout_for_model(model);
-  } catch (const std::invalid_argument&) {
-    r.fail(root["model"], "model", "a model kind (2d or 3d)", "'" + model + "'");
+  std::string kinds;
+  for (const ChannelLayout* known : layouts) {
+    if (known->model == model) layout = known;
+    kinds += (kinds.empty() ? "" : " or ") + known->model;
   }
+  if (!layout) r.fail(root["model"], "model", "a model kind (" + kinds + ")", "'" + model + "'");
   const ChannelLayout& l = *layout;
 
   // output mode and initiation
@@ -226,10 +220,10 @@ Genotype parse_genotype(const std::string& text, const std::string& name) {
   return g;
 }
 
-Genotype load_genotype(const std::string& path) {
+Genotype load_genotype(const std::string& path, KnownLayouts layouts) {
   std::string text;
   if (!read_text_file(path, text)) throw InputError(path + ": cannot open genotype file");
-  return parse_genotype(text, path);
+  return parse_genotype(text, path, layouts);
 }
 
 std::string genotype_to_yaml(const Genotype& g) {

@@ -16,13 +16,15 @@
 #include <sstream>
 
 #include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/core/data_dir.hpp"
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/core/rng.hpp"
+#include "lrwalk/core/stats.hpp"
 #include "lrwalk/evolve/pruning.hpp"
-#include "lrwalk/model2d/sensors.hpp"
 #include "lrwalk/terrain/presets.hpp"
 #include "lrwalk/trial/evaluate.hpp"
-#include "lrwalk/trial3d/sensors.hpp"
+#include "lrwalk/trial/runner2d.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::evolve {
 
@@ -67,11 +69,11 @@ ExperimentConfig load_experiment_config(const std::string& path,
                        "bootstrap_from: GENOTYPE", "bootstrap");
     if (!st.bootstrap_from.empty()) {
       // a relative path: from the working directory, else beside the config, else in the
-      // source tree (configs/genotypes/... from anywhere)
+      // data directory (configs/genotypes/... from anywhere; core/data_dir.hpp)
       namespace fs = std::filesystem;
       const fs::path given(st.bootstrap_from);
       if (given.is_relative() && !fs::exists(given)) {
-        for (const fs::path& base : {fs::path(path).parent_path(), fs::path(LRWALK_SOURCE_DIR)})
+        for (const fs::path& base : {fs::path(path).parent_path(), data_dir()})
           if (fs::exists(base / given)) {
             c.stages[s].bootstrap_from = (base / given).lexically_normal().string();
             break;
@@ -79,7 +81,7 @@ ExperimentConfig load_experiment_config(const std::string& path,
       }
       std::string model;
       try {
-        model = control::load_genotype(st.bootstrap_from).layout.model;
+        model = walker::load_genotype(st.bootstrap_from).layout.model;
       } catch (const InputError& e) {
         throw InputError(doc.file, ln, key + ".bootstrap_from", "a genotype file", e.what());
       }
@@ -123,8 +125,15 @@ ExperimentConfig load_experiment_config(const std::string& path,
   return c;
 }
 
+namespace {
+// the experiment's walker: the Flame walker with a trial3d config, else the planar one
+walker::Walker experiment_walker(const ExperimentConfig& c) {
+  return c.trial3d ? walker::Walker::flame : walker::Walker::planar;
+}
+}  // namespace
+
 const control::ChannelLayout& experiment_layout(const ExperimentConfig& c) {
-  return c.trial3d ? trial3d::sensor_layout() : model2d::sensor_layout();
+  return walker::layout(experiment_walker(c));
 }
 
 namespace {
@@ -153,11 +162,16 @@ int stage_terrain_index(const ExperimentConfig& c, int stage, bool tournament) {
   return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
 }
 
-std::shared_ptr<const parallel::TrialRunner> make_experiment_runner(const ExperimentConfig& c) {
+std::shared_ptr<const trial::TrialRunner> make_experiment_runner(const ExperimentConfig& c) {
   auto names = experiment_terrains(c);
   names.erase(names.begin());
-  if (c.trial3d) return trial3d::make_trial3d_runner(*c.trial3d, names);
-  return parallel::make_trial2d_runner(c.trial, names);
+  switch (experiment_walker(c)) {
+    case walker::Walker::flame:
+      return trial3d::make_trial3d_runner(*c.trial3d, names);
+    case walker::Walker::planar:
+      break;
+  }
+  return trial::make_trial2d_runner(c.trial, names);
 }
 
 // ---- run state and checkpoint ---------------------------------------------------------------------
@@ -277,12 +291,12 @@ RunState parse_checkpoint(const std::string& path, const std::string& config_has
     for (const auto& x : n["previous_elite_fitness"])
       s.previous_elite_fitness.push_back(checked_number(x, path, "previous_elite_fitness"));
     for (const auto& x : n["elite_generation"]) s.elite_generation.push_back(x.as<long long>());
-    for (const auto& x : n["elites"]) s.elites.push_back(control::parse_genotype(x.as<std::string>(), path));
+    for (const auto& x : n["elites"]) s.elites.push_back(walker::parse_genotype(x.as<std::string>(), path));
     for (const auto& x : n["population"])
-      s.population.push_back(control::parse_genotype(x.as<std::string>(), path));
+      s.population.push_back(walker::parse_genotype(x.as<std::string>(), path));
     for (auto it = n["winners"].begin(); it != n["winners"].end(); ++it)
       s.winners.emplace(it->first.as<std::string>(),
-                        control::parse_genotype(it->second.as<std::string>(), path));
+                        walker::parse_genotype(it->second.as<std::string>(), path));
     // absent in checkpoints written before it was recorded
     if (const YAML::Node wm = n["winner_tournament_mean"]; wm.IsDefined())
       for (auto it = wm.begin(); it != wm.end(); ++it)
@@ -488,7 +502,7 @@ void load_elites(const fs::path& path, std::vector<Genotype>& elites, std::vecto
     const YAML::Node n = YAML::LoadFile(path.string());
     for (const auto& x : n) {
       gens.push_back(x["generation"].as<long long>());
-      elites.push_back(control::parse_genotype(x["genotype"].as<std::string>(), path.string()));
+      elites.push_back(walker::parse_genotype(x["genotype"].as<std::string>(), path.string()));
     }
   } catch (const YAML::Exception& e) {
     throw InputError(path.string() + ": unreadable (" + e.msg + ")");
@@ -524,12 +538,12 @@ StageResult tournament(const std::vector<Genotype>& elites, const std::vector<lo
   }
   // every candidate on the same new terrains
   const int nt = tournament_terrains;
-  std::vector<parallel::EvalTask> tasks;
+  std::vector<trial::EvalTask> tasks;
   for (int c : cand)
     for (int j = 0; j < nt; ++j)
       tasks.push_back({&elites[c],
                        {seed, static_cast<std::uint64_t>(stage_index), static_cast<std::uint64_t>(j),
-                        static_cast<std::uint64_t>(parallel::TerrainKind::tournament)},
+                        static_cast<std::uint64_t>(trial::TerrainKind::tournament)},
                        st.torque_budget_Nms, terrain, roughness});
   std::vector<TrialOutcome> out(tasks.size());
   ev.evaluate(tasks, out);
@@ -555,11 +569,11 @@ StageResult tournament(const std::vector<Genotype>& elites, const std::vector<lo
   r.winner_tournament_mean = best_mean;
   // the winner on many new terrains
   if (final_terrains > 0) {
-    std::vector<parallel::EvalTask> ft;
+    std::vector<trial::EvalTask> ft;
     for (int j = 0; j < final_terrains; ++j)
       ft.push_back({&r.winner,
                     {seed, static_cast<std::uint64_t>(stage_index), static_cast<std::uint64_t>(j),
-                     static_cast<std::uint64_t>(parallel::TerrainKind::final)},
+                     static_cast<std::uint64_t>(trial::TerrainKind::final)},
                     st.torque_budget_Nms, terrain, roughness});
     r.final_outcomes.resize(ft.size());
     ev.evaluate(ft, r.final_outcomes);
@@ -728,7 +742,7 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
       } else if (st.init == StageInit::bootstrap) {
         const Genotype centre = st.bootstrap_from.empty()
                                     ? s.winners.at(cfg.stages[s.stage - 1].name)
-                                    : control::load_genotype(st.bootstrap_from);
+                                    : walker::load_genotype(st.bootstrap_from);
         s.population = bootstrap_population(centre, control::mask_by_name(st.mask, layout), st.mask,
                                             st.bootstrap_sigma, pop_size, seed,
                                             static_cast<std::uint64_t>(s.stage), false);
@@ -758,11 +772,11 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
           prune_one(s.population[i], rng);
         }
       // evaluate: each member on a fresh terrain of its own
-      std::vector<parallel::EvalTask> tasks(s.population.size());
+      std::vector<trial::EvalTask> tasks(s.population.size());
       for (std::size_t i = 0; i < tasks.size(); ++i)
         tasks[i] = {&s.population[i],
                     {seed, static_cast<std::uint64_t>(s.generation), i,
-                     static_cast<std::uint64_t>(parallel::TerrainKind::evolution)},
+                     static_cast<std::uint64_t>(trial::TerrainKind::evolution)},
                     st.torque_budget_Nms, evolution_terrain, st.roughness_at(s.stage_generation)};
       std::vector<TrialOutcome> out(tasks.size());
       ev.evaluate(tasks, out);
@@ -770,25 +784,22 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
 
       // statistics of the generation
       std::vector<double> fit(out.size());
-      double sum = 0, conn = 0;
+      double conn = 0;
       int falls = 0;
       for (std::size_t i = 0; i < out.size(); ++i) {
         fit[i] = out[i].fitness_m;
-        sum += fit[i];
         falls += out[i].fell;
         conn += s.population[i].mask.count();
       }
-      const double mean = sum / static_cast<double>(fit.size());
-      double var = 0;
-      for (double f : fit) var += (f - mean) * (f - mean);
+      const MeanSd fitness = mean_sd(fit);
       const int best = rank_by_fitness(fit)[0];
       GenerationRecord rec;
       rec.generation = s.generation;
       rec.stage = st.name;
       rec.stage_generation = s.stage_generation;
       rec.max_fitness = fit[best];
-      rec.mean_fitness = mean;
-      rec.sd_fitness = fit.size() > 1 ? std::sqrt(var / static_cast<double>(fit.size() - 1)) : 0.0;
+      rec.mean_fitness = fitness.mean;
+      rec.sd_fitness = fitness.sd;
       rec.fall_pct = 100.0 * falls / static_cast<double>(fit.size());
       rec.evaluations = s.evaluations;
       rec.elite_connections = s.population[best].mask.count();

@@ -7,6 +7,7 @@
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/config.hpp"
 #include "lrwalk/evolve/experiment.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::evolve {
 
@@ -76,7 +77,7 @@ control::ConnectionMask run_final_mask(const std::string& run_dir, const std::st
   const fs::path best = fs::path(run_dir) / ("best_" + name + ".yaml");
   if (!fs::exists(best))
     throw InputError(best.string() + ": no winner of stage '" + name + "' (has the run finished?)");
-  return control::load_genotype(best.string()).mask;
+  return walker::load_genotype(best.string()).mask;
 }
 
 std::string survival_table_text(const SurvivalTable& t, const control::ChannelLayout& l) {

@@ -723,10 +723,12 @@ int serve(const std::function<SessionSetup(const std::string&)>& setup, const Op
             genotypes.clear();
             batch = w.batch;
           }
+          const control::ChannelLayout* layout = &session->runner->layout();
           for (const auto& [id, text] : w.genotypes)
             genotypes.insert_or_assign(
                 id, control::parse_genotype(text, "genotype " + std::to_string(id) +
-                                                      " of the batch (from rank 0)"));
+                                                      " of the batch (from rank 0)",
+                                            {&layout, 1}));
           std::vector<EvalTask> tasks;
           tasks.reserve(w.tasks.size());
           for (const auto& t : w.tasks) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "lrwalk/core/config.hpp"
+#include "lrwalk/core/data_dir.hpp"
 #include "lrwalk/core/error.hpp"
 #include "lrwalk/core/io.hpp"
 
@@ -41,7 +42,7 @@ bool is_heightfield_doc(const YamlDoc& doc) {
 std::vector<std::string> terrain_preset_dirs() {
   std::vector<std::string> dirs;
   if (const char* env = std::getenv("LRWALK_TERRAIN_DIR"); env && *env) dirs.emplace_back(env);
-  dirs.emplace_back(LRWALK_SOURCE_DIR "/terrain");
+  if (const auto data = data_path("terrain"); !data.empty()) dirs.push_back(data.string());
   return dirs;
 }
 

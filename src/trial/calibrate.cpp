@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "lrwalk/model2d/sensors.hpp"
 #include "lrwalk/trial/evaluate.hpp"
+#include "lrwalk/trial/sensors.hpp"
 
 namespace lrwalk::trial {
 
@@ -17,7 +17,7 @@ class RangeSink final : public KinematicsSink {
         hi(n, -std::numeric_limits<double>::infinity()),
         raw_(n) {}
   void record(const KinematicsSample& s) override {
-    model2d::sense(s.q, s.qd, s.roles, raw_);
+    trial::sense(s.q, s.qd, s.roles, raw_);
     for (std::size_t i = 0; i < raw_.size(); ++i) {
       lo[i] = std::min(lo[i], raw_[i]);
       hi[i] = std::max(hi[i], raw_[i]);

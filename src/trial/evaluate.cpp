@@ -9,8 +9,9 @@
 
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/core/rng.hpp"
-#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/core/stats.hpp"
 #include "lrwalk/terrain/presets.hpp"
+#include "lrwalk/trial/sensors.hpp"
 
 namespace lrwalk::trial {
 
@@ -38,8 +39,8 @@ TrialOutcome run_trial_on_terrain(const control::Genotype& genotype, const Trial
 std::vector<TrialOutcome> evaluate_on_terrains(const control::Genotype& genotype,
                                                const TrialConfig& config, std::uint64_t seed,
                                                int n_terrains, int threads) {
-  if (genotype.layout.num_inputs() != model2d::kNumInputs2d ||
-      genotype.layout.num_networks() != model2d::kNumNetworks2d)
+  if (genotype.layout.num_inputs() != trial::kNumInputs2d ||
+      genotype.layout.num_networks() != trial::kNumNetworks2d)
     throw std::invalid_argument("evaluate_on_terrains: not a 2D genotype (model '" +
                                 genotype.layout.model + "')");
   if (n_terrains <= 0) return {};
@@ -67,22 +68,11 @@ std::vector<TrialOutcome> evaluate_on_terrains(const control::Genotype& genotype
 }
 
 MetricStats metric_stats(std::span<const double> values) {
+  const MeanSd m = mean_sd_if(values, [](double x) { return std::isfinite(x); });
   MetricStats s;
-  double sum = 0.0;
-  for (double x : values)
-    if (std::isfinite(x)) {
-      sum += x;
-      ++s.n;
-    }
-  if (s.n == 0) {
-    s.mean = s.sd = std::numeric_limits<double>::quiet_NaN();
-    return s;
-  }
-  s.mean = sum / s.n;
-  double ss = 0.0;
-  for (double x : values)
-    if (std::isfinite(x)) ss += (x - s.mean) * (x - s.mean);
-  s.sd = s.n > 1 ? std::sqrt(ss / (s.n - 1)) : 0.0;
+  s.n = m.n;
+  s.mean = m.mean;
+  s.sd = m.sd;
   return s;
 }
 

@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "lrwalk/core/io.hpp"
-#include "lrwalk/model2d/sensors.hpp"
-#include "lrwalk/trial/stepper.hpp"
 #include "lrwalk/terrain/presets.hpp"
+#include "lrwalk/trial/sensors.hpp"
+#include "lrwalk/trial/stepper.hpp"
 
 namespace lrwalk::trial {
 

@@ -6,6 +6,7 @@
 #include "lrwalk/model2d/model.hpp"
 #include "lrwalk/terrain/generate2d.hpp"
 #include "lrwalk/trial/evaluate.hpp"
+#include "lrwalk/trial/runner2d.hpp"
 
 namespace lrwalk::trial3d {
 
@@ -22,7 +23,7 @@ EvalTrial load_eval_trial(const std::string& model, const std::string& config_pa
     t.preset = t.cfg3d.terrain.preset;
   } else if (model == "2d") {
     t.cfg2d = trial::load_trial_config(config_path, overrides);
-    t.runner = parallel::make_trial2d_runner(t.cfg2d);
+    t.runner = trial::make_trial2d_runner(t.cfg2d);
     t.resolved = write_config(t.cfg2d);
     t.torque_budget_Nms = t.cfg2d.torque_budget_Nms;
     t.time_cap_s = t.cfg2d.time_cap_s;
@@ -33,12 +34,12 @@ EvalTrial load_eval_trial(const std::string& model, const std::string& config_pa
   return t;
 }
 
-parallel::EvalTask eval_task(const EvalTrial& trial, const control::Genotype& genotype,
+trial::EvalTask eval_task(const EvalTrial& trial, const control::Genotype& genotype,
                              std::uint64_t seed, std::uint64_t index) {
   return {&genotype, {seed, index, 0, 0}, trial.torque_budget_Nms, 0, 1.0, 2};
 }
 
-trial::TrialOutcome run_eval_task(const EvalTrial& trial, const parallel::EvalTask& task,
+trial::TrialOutcome run_eval_task(const EvalTrial& trial, const trial::EvalTask& task,
                                   trial::KinematicsSink* sink2d, Kinematics3dSink* sink3d,
                                   std::function<void(const std::string&)>* write_ground) {
   if (task.terrain != 0)
@@ -55,7 +56,7 @@ trial::TrialOutcome run_eval_task(const EvalTrial& trial, const parallel::EvalTa
   // the 2D runner's ground and trial (parallel/evaluator.cpp), alone
   terrain::Terrain2dParams params = trial::trial_terrain_params(trial.cfg2d);
   params.roughness_scale *= task.roughness;
-  Rng rng = parallel::task_terrain_rng(task);
+  Rng rng = trial::task_terrain_rng(task);
   const terrain::Profile ground = terrain::generate_profile(params, rng);
   if (write_ground)
     *write_ground = [ground](const std::string& path) { terrain::write_profile_csv(ground, path); };

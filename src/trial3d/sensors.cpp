@@ -2,9 +2,33 @@
 
 #include <stdexcept>
 
-#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/trial/sensors.hpp"
 
 namespace lrwalk::trial3d {
+
+// The 3D layout starts with the 2D layout's 14 sagittal channels, in the same order, and its
+// first six networks are the 2D six: one set of names and one sensing order for both walkers
+// (sil3d_mask and the 2D -> 3D genotype bootstrap rely on it).
+static_assert(static_cast<int>(kPhiB) == static_cast<int>(trial::kPhiB));
+static_assert(static_cast<int>(kPhiTSt) == static_cast<int>(trial::kPhiTSt));
+static_assert(static_cast<int>(kPhiIl) == static_cast<int>(trial::kPhiIl));
+static_assert(static_cast<int>(kPhiKSt) == static_cast<int>(trial::kPhiKSt));
+static_assert(static_cast<int>(kPhiKSw) == static_cast<int>(trial::kPhiKSw));
+static_assert(static_cast<int>(kPhiASt) == static_cast<int>(trial::kPhiASt));
+static_assert(static_cast<int>(kPhiASw) == static_cast<int>(trial::kPhiASw));
+static_assert(static_cast<int>(kDPhiB) == static_cast<int>(trial::kDPhiB));
+static_assert(static_cast<int>(kDPhiTSt) == static_cast<int>(trial::kDPhiTSt));
+static_assert(static_cast<int>(kDPhiIl) == static_cast<int>(trial::kDPhiIl));
+static_assert(static_cast<int>(kDPhiKSt) == static_cast<int>(trial::kDPhiKSt));
+static_assert(static_cast<int>(kDPhiKSw) == static_cast<int>(trial::kDPhiKSw));
+static_assert(static_cast<int>(kDPhiASt) == static_cast<int>(trial::kDPhiASt));
+static_assert(static_cast<int>(kDPhiASw) == static_cast<int>(trial::kDPhiASw));
+static_assert(static_cast<int>(kUpperBody) == static_cast<int>(trial::kUpperBody));
+static_assert(static_cast<int>(kInterLeg) == static_cast<int>(trial::kInterLeg));
+static_assert(static_cast<int>(kStanceKnee) == static_cast<int>(trial::kStanceKnee));
+static_assert(static_cast<int>(kSwingKnee) == static_cast<int>(trial::kSwingKnee));
+static_assert(static_cast<int>(kStanceAnkle) == static_cast<int>(trial::kStanceAnkle));
+static_assert(static_cast<int>(kSwingAnkle) == static_cast<int>(trial::kSwingAnkle));
 
 const control::ChannelLayout& sensor_layout() {
   static const control::ChannelLayout layout = [] {
@@ -31,7 +55,7 @@ const control::ChannelLayout& sensor_layout() {
 void sense(const model3d::Readout& r, const control::Roles& roles, std::span<double> raw) {
   const int st = static_cast<int>(roles.stance), sw = static_cast<int>(roles.swing());
   const double s = side_sign(roles);
-  // sagittal channels exactly as in 2D (model2d/sensors.hpp)
+  // sagittal channels exactly as in 2D (trial/sensors.hpp)
   raw[kPhiB] = r.torso_pitch;
   raw[kPhiTSt] = r.thigh_pitch[st];               // Eq. 1
   raw[kPhiIl] = r.thigh_pitch[sw] - r.thigh_pitch[st];  // Eq. 2
@@ -75,7 +99,7 @@ model3d::Torque7 joint_torques(std::span<const double> tau, const control::Roles
 }
 
 control::ConnectionMask sil3d_mask(const control::ConnectionMask& m2d) {
-  const auto& l2 = model2d::sensor_layout();
+  const auto& l2 = trial::sensor_layout();
   const auto& l3 = sensor_layout();
   if (m2d.num_networks() != l2.num_networks() || m2d.num_inputs() != l2.num_inputs())
     throw std::invalid_argument("sil3d_mask: not a 2D mask");

@@ -221,20 +221,20 @@ TrialOutcome run_trial3d(const control::LinearReactiveController& controller,
 namespace {
 
 // the ground of a task: the preset's generator at the task's roughness, on the task's stream
-terrain::Heightfield ground_of(terrain::Terrain3dParams p, const parallel::EvalTask& task) {
+terrain::Heightfield ground_of(terrain::Terrain3dParams p, const trial::EvalTask& task) {
   p.scale *= task.roughness;
-  Rng rng = parallel::task_terrain_rng(task);
+  Rng rng = trial::task_terrain_rng(task);
   return terrain::generate_heightfield(p, rng);
 }
 
-class Trial3dRunner final : public parallel::TrialRunner {
+class Trial3dRunner final : public trial::TrialRunner {
  public:
   Trial3dRunner(const Trial3dConfig& c, const std::vector<std::string>& extra) : config_(c) {
     names_.push_back(c.terrain.preset);
     names_.insert(names_.end(), extra.begin(), extra.end());
     for (const auto& name : names_) terrains_.push_back(trial_terrain_params(c, name));
   }
-  TrialOutcome run(const parallel::EvalTask& t) const override {
+  TrialOutcome run(const trial::EvalTask& t) const override {
     const terrain::Heightfield ground = ground_of(terrains_.at(static_cast<std::size_t>(t.terrain)), t);
     Trial3dConfig cfg = config_;
     cfg.torque_budget_Nms = t.torque_budget_Nms;
@@ -243,7 +243,7 @@ class Trial3dRunner final : public parallel::TrialRunner {
   }
   void prepare_thread() const override { model3d::ode_thread_init(); }
   std::vector<std::string> terrain_names() const override { return names_; }
-  std::string model() const override { return "3d"; }
+  const control::ChannelLayout& layout() const override { return sensor_layout(); }
 
  private:
   Trial3dConfig config_;
@@ -254,11 +254,11 @@ class Trial3dRunner final : public parallel::TrialRunner {
 }  // namespace
 
 terrain::Heightfield task_heightfield(const Trial3dConfig& config, const std::string& preset,
-                                      const parallel::EvalTask& task) {
+                                      const trial::EvalTask& task) {
   return ground_of(trial_terrain_params(config, preset), task);
 }
 
-std::shared_ptr<const parallel::TrialRunner> make_trial3d_runner(
+std::shared_ptr<const trial::TrialRunner> make_trial3d_runner(
     const Trial3dConfig& config, const std::vector<std::string>& extra) {
   return std::make_shared<Trial3dRunner>(config, extra);
 }

@@ -9,20 +9,21 @@
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/parallel/evaluator.hpp"
 #include "lrwalk/trial3d/trial3d.hpp"
+#include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk {
 namespace {
 
 void BM_Trial3dBootstrapWalker(benchmark::State& st) {
   const control::Genotype g =
-      control::load_genotype(std::string(LRWALK_SOURCE_DIR) + "/configs/genotypes/flame_lpd.yaml");
+      walker::load_genotype(std::string(LRWALK_SOURCE_DIR) + "/configs/genotypes/flame_lpd.yaml");
   const trial3d::Trial3dConfig cfg;
   const auto runner = trial3d::make_trial3d_runner(cfg);
   runner->prepare_thread();
   std::uint64_t i = 0;
   double steps = 0.0, trials = 0.0;
   for (auto _ : st) {
-    parallel::EvalTask t{&g, {1, 0, i++ % 8, 0}, cfg.torque_budget_Nms};
+    trial::EvalTask t{&g, {1, 0, i++ % 8, 0}, cfg.torque_budget_Nms};
     const trial::TrialOutcome o = runner->run(t);
     steps += std::round(o.sim_time_s / cfg.model.dt_s);
     trials += 1.0;

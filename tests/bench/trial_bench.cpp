@@ -20,12 +20,13 @@
 #include <cmath>
 
 #include "lrwalk/control/controller.hpp"
-#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/trial/trial.hpp"
 
 namespace {
 using namespace lrwalk;
 using namespace lrwalk::model2d;
+using namespace lrwalk::trial;
 
 constexpr double kResetAfter_s = 0.2;
 

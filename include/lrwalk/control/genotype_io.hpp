@@ -17,20 +17,22 @@
 // name other than `custom` must match it.
 #pragma once
 
+#include <span>
 #include <string>
 
 #include "lrwalk/control/genotype.hpp"
 
 namespace lrwalk::control {
 
-/// The channel layout of a model kind ("2d"; "3d" once the 3D model exists). Throws
-/// std::invalid_argument for an unknown kind.
-const ChannelLayout& layout_for_model(const std::string& model);
+/// The layouts a genotype file's `model:` may name (control knows no walker: the walker
+/// registry, walker/walker.hpp, passes those of every walker; an MPI worker its runner's).
+using KnownLayouts = std::span<const ChannelLayout* const>;
 
 /// Loads and validates a genotype file. Throws InputError naming file, line and key.
-Genotype load_genotype(const std::string& path);
+Genotype load_genotype(const std::string& path, KnownLayouts layouts);
 /// Parses genotype YAML text (name used in messages).
-Genotype parse_genotype(const std::string& yaml_text, const std::string& name);
+Genotype parse_genotype(const std::string& yaml_text, const std::string& name,
+                        KnownLayouts layouts);
 /// The genotype as YAML text (round-trips bit-exactly through parse_genotype).
 std::string genotype_to_yaml(const Genotype& g);
 /// Writes a genotype file atomically.

@@ -1,6 +1,6 @@
 // The vocabulary shared by a walker model and the linear reactive controller: named sensor
 // channels (network inputs) and named networks (actuators), and which inputs are each network's
-// local angle and rate. A model publishes its layout (model2d/sensors.hpp: 16 inputs, 6
+// local angle and rate. A model publishes its layout (trial/sensors.hpp: 16 inputs, 6
 // networks; the 3D model: 28 inputs, 7 networks); the controller only ever sees a layout and a
 // vector of raw sensor values in its order. Paper Sections 2.4-2.5, Appendix B.
 #pragma once

@@ -158,7 +158,7 @@ std::vector<std::string> experiment_terrains(const ExperimentConfig& config);
 int stage_terrain_index(const ExperimentConfig& config, int stage, bool tournament);
 
 /// The trial runner of an experiment (the same on every rank of an MPI run).
-std::shared_ptr<const parallel::TrialRunner> make_experiment_runner(const ExperimentConfig& config);
+std::shared_ptr<const trial::TrialRunner> make_experiment_runner(const ExperimentConfig& config);
 
 /// Loads and validates an experiment config with `--set` overrides. Throws InputError.
 ExperimentConfig load_experiment_config(const std::string& path,

@@ -11,7 +11,7 @@
 namespace lrwalk::terrain {
 
 /// Directories searched for `<name>.yaml`, in order: $LRWALK_TERRAIN_DIR (when set and not
-/// empty), then the source tree's terrain/ (LRWALK_SOURCE_DIR "/terrain").
+/// empty), then the data directory's terrain/ (core/data_dir.hpp).
 std::vector<std::string> terrain_preset_dirs();
 
 /// Names (file names without .yaml) of the presets in terrain_preset_dirs(), sorted, unique.

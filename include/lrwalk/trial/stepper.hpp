@@ -10,8 +10,8 @@
 #include "lrwalk/control/roles.hpp"
 #include "lrwalk/model2d/dynamics.hpp"
 #include "lrwalk/model2d/model.hpp"
-#include "lrwalk/model2d/sensors.hpp"
 #include "lrwalk/terrain/profile.hpp"
+#include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/trial/trial.hpp"
 
 namespace lrwalk::trial {
@@ -32,9 +32,9 @@ class Trial2dStepper {
   /// Returns why the trial ended, EndReason::none while it goes on.
   EndReason advance(const model2d::Joint6& torque_Nm);
 
-  /// The roles and the raw sensor values (model2d::sense) of the step begun last.
+  /// The roles and the raw sensor values (trial::sense) of the step begun last.
   const control::Roles& roles() const { return roles_; }
-  const std::array<double, model2d::kNumInputs2d>& raw_sensors() const { return raw_; }
+  const std::array<double, trial::kNumInputs2d>& raw_sensors() const { return raw_; }
   /// The walker's state (after the last step).
   const model2d::State2d& state() const { return s_; }
   double time_s() const { return s_.t_s; }
@@ -69,8 +69,8 @@ class Trial2dStepper {
   GaitAccounting gait_;
   control::Leg stance_ = control::Leg::left;
   control::Roles roles_;
-  model2d::FootContacts fc_;
-  std::array<double, model2d::kNumInputs2d> raw_{};
+  trial::FootContacts fc_;
+  std::array<double, trial::kNumInputs2d> raw_{};
   long long k_ = 0;  // the step begun last
   EndReason reason_ = EndReason::none;
   double end_x_, end_t_ = 0.0;

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "lrwalk/control/genotype.hpp"
-#include "lrwalk/parallel/evaluator.hpp"
+#include "lrwalk/trial/runner.hpp"
 #include "lrwalk/trial/trial.hpp"
 #include "lrwalk/trial3d/trial3d.hpp"
 
@@ -22,7 +22,7 @@ struct EvalTrial {
   std::string model;               ///< "2d" or "3d"
   trial::TrialConfig cfg2d;        ///< when model == "2d"
   Trial3dConfig cfg3d;             ///< when model == "3d"
-  std::shared_ptr<const parallel::TrialRunner> runner;
+  std::shared_ptr<const trial::TrialRunner> runner;
   std::string resolved;            ///< the resolved config as YAML text
   double torque_budget_Nms = 0.0;
   double time_cap_s = 0.0;
@@ -37,7 +37,7 @@ EvalTrial load_eval_trial(const std::string& model, const std::string& config_pa
 
 /// Trial `index` of run `seed`: the genotype on the terrain of stream {seed, index} with the
 /// trial's torque budget (the task `lrwalk eval --seed seed` runs as its trial `index`).
-parallel::EvalTask eval_task(const EvalTrial& trial, const control::Genotype& genotype,
+trial::EvalTask eval_task(const EvalTrial& trial, const control::Genotype& genotype,
                              std::uint64_t seed, std::uint64_t index);
 
 /// Runs one task again, alone on the calling thread, with a kinematics sink of its model (the
@@ -45,7 +45,7 @@ parallel::EvalTask eval_task(const EvalTrial& trial, const control::Genotype& ge
 /// write_ground, sets it to a function that writes the ground the trial walked on as CSV
 /// (terrain::write_profile_csv or write_heightfield_csv) to a path.
 trial::TrialOutcome run_eval_task(
-    const EvalTrial& trial, const parallel::EvalTask& task, trial::KinematicsSink* sink2d,
+    const EvalTrial& trial, const trial::EvalTask& task, trial::KinematicsSink* sink2d,
     Kinematics3dSink* sink3d,
     std::function<void(const std::string& path)>* write_ground = nullptr);
 

@@ -20,7 +20,7 @@
 
 namespace lrwalk::trial3d {
 
-/// Input channel indices of the 3D layout: the 2D order first (model2d::Input2d up to
+/// Input channel indices of the 3D layout: the 2D order first (trial::Input2d up to
 /// kDPhiASw), then the lateral channels, then DS and bias.
 enum Input3d : int {
   kPhiB = 0, kPhiTSt, kPhiIl, kPhiKSt, kPhiKSw, kPhiASt, kPhiASw,

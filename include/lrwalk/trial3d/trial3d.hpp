@@ -18,8 +18,8 @@
 #include "lrwalk/control/controller.hpp"
 #include "lrwalk/core/config.hpp"
 #include "lrwalk/model3d/flame.hpp"
-#include "lrwalk/parallel/evaluator.hpp"
 #include "lrwalk/terrain/generate3d.hpp"
+#include "lrwalk/trial/runner.hpp"
 #include "lrwalk/trial/trial.hpp"
 
 namespace lrwalk::trial3d {
@@ -178,11 +178,11 @@ trial::TrialOutcome run_trial3d(const control::LinearReactiveController& control
 
 /// The 3D runner of parallel/evaluator.hpp: config's trial on config.terrain (index 0) and on
 /// the extra presets (indices 1...).
-std::shared_ptr<const parallel::TrialRunner> make_trial3d_runner(
+std::shared_ptr<const trial::TrialRunner> make_trial3d_runner(
     const Trial3dConfig& config, const std::vector<std::string>& extra_presets = {});
 
 /// The heightfield of a task (its key, terrain index and roughness), as the runner makes it.
 terrain::Heightfield task_heightfield(const Trial3dConfig& config, const std::string& preset,
-                                      const parallel::EvalTask& task);
+                                      const trial::EvalTask& task);
 
 }  // namespace lrwalk::trial3d

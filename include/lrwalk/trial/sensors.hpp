@@ -1,4 +1,5 @@
-// What the 2D walker publishes to the controller: its 16 sensor channels and 6 networks
+// What the 2D trial publishes to the controller for the 2D walker (the binding of model2d to
+// control; the model itself knows no controller). What the 2D walker publishes to the controller: its 16 sensor channels and 6 networks
 // (Section 2.4), the raw sensor values of a state given the stance/swing roles, and the map from
 // role-ordered network outputs back to the physical joints.
 //
@@ -14,7 +15,7 @@
 #include "lrwalk/control/roles.hpp"
 #include "lrwalk/model2d/dynamics.hpp"
 
-namespace lrwalk::model2d {
+namespace lrwalk::trial {
 
 /// Input channel indices of the 2D layout.
 enum Input2d : int {
@@ -36,15 +37,16 @@ struct FootContacts {
   bool left = false, right = false;
   double left_ankle_x_m = 0.0, right_ankle_x_m = 0.0;
 };
-FootContacts foot_contacts(const Model2d& model, const Vec9& q,
-                           const std::array<ContactPointResult, kNumContactPoints>& contacts);
+FootContacts foot_contacts(
+    const model2d::Model2d& model, const model2d::Vec9& q,
+    const std::array<model2d::ContactPointResult, model2d::kNumContactPoints>& contacts);
 
 /// Raw sensor values (kNumInputs2d, layout order) of state (q, qd) with the given roles.
-void sense(const Vec9& q, const Vec9& qd, const control::Roles& roles, std::span<double> raw);
+void sense(const model2d::Vec9& q, const model2d::Vec9& qd, const control::Roles& roles, std::span<double> raw);
 
 /// Joint torques (Joint6: hip, knee, ankle left, then right) from role-ordered network outputs:
 /// stance hip = tau_1 (already isolated by Eq. 6), swing hip = tau_2, knees tau_3/tau_4,
 /// ankles tau_5/tau_6.
-Joint6 joint_torques(std::span<const double> network_torque_Nm, const control::Roles& roles);
+model2d::Joint6 joint_torques(std::span<const double> network_torque_Nm, const control::Roles& roles);
 
-}  // namespace lrwalk::model2d
+}  // namespace lrwalk::trial

@@ -1,10 +1,12 @@
-#include "lrwalk/model2d/sensors.hpp"
+#include "lrwalk/trial/sensors.hpp"
 
 #include <cmath>
 
 #include "lrwalk/core/sincos.hpp"
 
-namespace lrwalk::model2d {
+namespace lrwalk::trial {
+
+using namespace model2d;
 
 const control::ChannelLayout& sensor_layout() {
   static const control::ChannelLayout layout = [] {
@@ -77,4 +79,4 @@ Joint6 joint_torques(std::span<const double> tau, const control::Roles& roles) {
   return out;
 }
 
-}  // namespace lrwalk::model2d
+}  // namespace lrwalk::trial
