@@ -19,6 +19,7 @@
 #include "lrwalk/core/error.hpp"
 #include "lrwalk/core/rng.hpp"
 #include "lrwalk/trial/evaluate.hpp"
+#include "lrwalk/walker/walker.hpp"
 #include "lrwalk/trial/sensors.hpp"
 
 namespace lrwalk::trial {
@@ -333,6 +334,26 @@ TEST(TrialEnd, TheBudgetEndsATrialWithFitnessTheDistance) {
   // distance is the hip's x travel (the standing hip sways a little forward)
   EXPECT_NE(o.distance_m, 0.0);
   EXPECT_LT(o.sim_time_s, 5.0);
+}
+
+// The positive-work budget (a diagnostic, not the paper's): a shipped walker on paper terrain
+// (trial 1 of seed 5 reaches the torque budget) stops once its actuators' positive work reaches
+// it, in the step that crosses it; the trial is the same until then, so it ends earlier.
+TEST(TrialEnd, TheWorkBudgetEndsATrialOnceItsPositiveWorkIsSpent) {
+  const Genotype g = walker::load_genotype(std::string(LRWALK_SOURCE_DIR) +
+                                            "/configs/genotypes/paper2d/lpd_seed2.yaml");
+  TrialConfig c;
+  const auto free = evaluate_on_terrains(g, c, 5, 2, 1);
+  ASSERT_EQ(free[1].reason, EndReason::budget);
+  ASSERT_GT(free[1].positive_work_J, 1000.0);
+  c.work_budget_J = 1000.0;
+  const auto capped = evaluate_on_terrains(g, c, 5, 2, 1);
+  EXPECT_EQ(capped[1].reason, EndReason::budget);
+  EXPECT_FALSE(capped[1].fell);
+  EXPECT_GE(capped[1].positive_work_J, 1000.0);
+  EXPECT_LT(capped[1].positive_work_J, 1005.0);  // one 0.2 ms step does far less than 5 J
+  EXPECT_LT(capped[1].torque_cost_Nms, free[1].torque_cost_Nms);
+  EXPECT_LT(capped[1].sim_time_s, free[1].sim_time_s);
 }
 
 TEST(TrialEnd, AStandingWalkerStallsLongBeforeTheTimeCap) {

@@ -113,7 +113,8 @@ EndReason Trial2dStepper::advance(const Joint6& tau) {
        knee_below_ground(model_, ground_, s_.q, kHipR)))
     return reason_ = EndReason::body_contact;
   // normal ends: budget spent, time cap, no progress
-  return reason_ = normal_end(acc_, cfg_.torque_budget_Nms, k, max_steps_, stall_, s_.q[kX]);
+  return reason_ = normal_end(acc_, cfg_.torque_budget_Nms, k, max_steps_, stall_, s_.q[kX],
+                                 cfg_.work_budget_J);
 }
 
 TrialOutcome Trial2dStepper::outcome() const {

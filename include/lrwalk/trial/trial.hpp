@@ -94,6 +94,10 @@ struct TrialConfig {
   TrialTerrainConfig terrain;
   double torque_budget_Nms = 3000;   ///< C_tau, N m s, > 0: 3000 for LPD, 1000 for FIL (2.7.3)
   double time_cap_s = 60;            ///< s, > 0: a walker that never spends its budget ends here
+  /// J, >= 0: also end the trial once the actuators' positive work reaches this (0: off). Not in
+  /// the paper; a diagnostic that makes fitness the distance per unit of positive work, i.e. the
+  /// inverse of C_mt (docs/REPRODUCTION.md, experiment E6)
+  double work_budget_J = 0;
   StallConfig stall;
   bool joint_limits = true;          ///< the Table 2 soft limits
   model2d::IntegratorConfig integrator;  ///< semi-implicit Euler, 0.2 ms, implicit damping
@@ -105,6 +109,7 @@ struct TrialConfig {
     v("terrain", terrain);
     v("torque_budget", torque_budget_Nms, above(0, "N m s"));
     v("time_cap", time_cap_s, above(0, "s"));
+    v("work_budget", work_budget_J, at_least(0, "J"));
     v("stall", stall);
     v("joint_limits", joint_limits);
     v("integrator", integrator);
@@ -227,11 +232,13 @@ class StallMonitor {
 };
 
 /// The normal ends of a trial after its step k (0-based), checked in this order: the torque
-/// budget spent (Section 2.7.2), the time cap of max_steps steps, no progress (the stall rule,
-/// fed the hip x). EndReason::none while the trial goes on.
+/// budget spent (Section 2.7.2) or the positive-work budget (when > 0), the time cap of max_steps
+/// steps, no progress (the stall rule, fed the hip x). EndReason::none while the trial goes on.
 inline EndReason normal_end(const TrialAccounting& acc, double torque_budget_Nms, long long k,
-                            long long max_steps, StallMonitor& stall, double hip_x_m) {
+                            long long max_steps, StallMonitor& stall, double hip_x_m,
+                            double work_budget_J = 0.0) {
   if (acc.torque_cost_Nms >= torque_budget_Nms) return EndReason::budget;
+  if (work_budget_J > 0.0 && acc.positive_work_J >= work_budget_J) return EndReason::budget;
   if (k + 1 >= max_steps) return EndReason::time_cap;
   if (stall.after_step(hip_x_m)) return EndReason::stalled;
   return EndReason::none;
