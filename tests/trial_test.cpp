@@ -266,6 +266,27 @@ TEST(TrialEnd, StartingInTheAirIsAFlightFall) {
   EXPECT_TRUE(std::isnan(o.cmt));
 }
 
+// With a flight grace the same walker may be airborne that long: over a drop it falls freely for
+// the grace (the flight fall comes at the first step past it), and a walker dropped 0.5-1 cm onto the
+// ground lands within a 0.1 s grace and stands (the paper's rule, grace 0, ends it at once).
+TEST(TrialEnd, AFlightGraceLetsABriefFlightPass) {
+  const terrain::Profile drop(-0.1, 0.1, {-1.0, 0.0, -1.0});
+  TrialConfig c = flat_config();
+  c.fall.flight_grace_s = 0.05;
+  const TrialOutcome o = run(standing_genotype(), c, drop);
+  EXPECT_EQ(o.reason, EndReason::flight);
+  EXPECT_NEAR(o.sim_time_s, 0.05, 1.5 * c.integrator.dt_s);
+
+  // ground 1 cm lower than under the hip beside it: heel and toe start 0.5-1 cm above it
+  const terrain::Profile low(-0.1, 0.1, {-0.01, 0.0, -0.01});
+  c.time_cap_s = 1.0;
+  c.fall.flight_grace_s = 0.1;
+  const TrialOutcome landed = run(standing_genotype(), c, low);
+  EXPECT_FALSE(landed.fell) << static_cast<int>(landed.reason);
+  c.fall.flight_grace_s = 0.0;
+  EXPECT_EQ(run(standing_genotype(), c, low).reason, EndReason::flight);
+}
+
 TEST(TrialEnd, TorsoAngleBeyondTheLimitIsAFall) {
   // standing torso leans 0.05 rad: a limit of 0.02 rad is exceeded at the first step
   TrialConfig c = flat_config();

@@ -62,11 +62,16 @@ bool Trial2dStepper::begin_step() {
   fc_ = foot_contacts(model_, s_.q, ev_.contacts);
   roles_ = control::assign_roles(fc_.left, fc_.right, fc_.left_ankle_x_m, fc_.right_ankle_x_m,
                                  stance_);
-  if (roles_.flight) {  // Section 2.4: a flight phase is a fall
-    reason_ = EndReason::flight;
-    end_x_ = s_.q[kX];
-    end_t_ = s_.t_s;
-    return false;
+  if (roles_.flight) {  // Section 2.4: a flight phase is a fall (after the grace, if any)
+    if (airborne_s_ >= cfg_.fall.flight_grace_s) {
+      reason_ = EndReason::flight;
+      end_x_ = s_.q[kX];
+      end_t_ = s_.t_s;
+      return false;
+    }
+    airborne_s_ += dt_;
+  } else {
+    airborne_s_ = 0.0;
   }
   stance_ = roles_.stance;
   sense(s_.q, s_.qd, roles_, raw_);

@@ -71,6 +71,7 @@ class Trial2dStepper {
   control::Roles roles_;
   trial::FootContacts fc_;
   std::array<double, trial::kNumInputs2d> raw_{};
+  double airborne_s_ = 0.0;  // time since the last step with a foot on the ground
   long long k_ = 0;  // the step begun last
   EndReason reason_ = EndReason::none;
   double end_x_, end_t_ = 0.0;

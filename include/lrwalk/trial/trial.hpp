@@ -70,11 +70,17 @@ struct FallConfig {
   /// A knee or the hip below the terrain (penetrating it) is a fall: only heels and toes are
   /// contact points, so anything else touching the ground means the walker is down.
   bool knee_contact = true;
+  /// How long both feet may be off the ground before it is a fall, s. 0 (the paper's rule,
+  /// Section 2.4: "a flight phase was not permitted"): the first step with no foot down ends the
+  /// trial. A positive grace lets a bounce of the penalty contact pass (the roles of the last
+  /// step with a foot down are kept meanwhile); docs/REPRODUCTION.md, E7.
+  double flight_grace_s = 0.0;
   template <class V>
   void visit(V& v) {
     v("min_hip_height", min_hip_height_m, at_least(0, "m"));
     v("max_torso_angle", max_torso_angle_rad, above(0, "rad"));
     v("knee_contact", knee_contact);
+    v("flight_grace", flight_grace_s, between(0, 1, "s"));
   }
 };
 
