@@ -42,6 +42,17 @@ inline CLI::Option* add_threads_option(CLI::App& sub, int& threads, const std::s
   return sub.add_option("--threads,-j", threads, help)->check(CLI::Range(0, kMaxThreads));
 }
 
+/// Adds --simd auto|off: 2D trials batched on SIMD lanes (the CPU's widest kernel) or one at a
+/// time. Results do not depend on it.
+inline CLI::Option* add_simd_option(CLI::App& sub, std::string& simd) {
+  return sub
+      .add_option("--simd", simd,
+                  "2D trials several at once on SIMD lanes (auto: the CPU's widest kernel, as "
+                  "`lrwalk --version` says) or one at a time (off); the results do not depend on "
+                  "it (default: the config's simd, auto)")
+      ->check(CLI::IsMember({"auto", "off"}));
+}
+
 /// Adds a trial-count option with the range [lo, kMaxTrials].
 inline CLI::Option* add_trials_option(CLI::App& sub, const std::string& names, int& n,
                                       const std::string& help, int lo = 1) {

@@ -40,6 +40,7 @@ struct EvalArgs {
   int terrains = 0;
   std::uint64_t seed = 0;
   int threads = 0;
+  std::string simd;  // --simd (empty: the config's); 2D trials only
   std::vector<std::string> overrides;
   std::string out = "trials.csv";
   std::string kinematics;
@@ -51,9 +52,12 @@ struct EvalArgs {
 using trial3d::EvalTrial;
 
 EvalTrial load_eval_trial(const EvalArgs& a, const std::string& model) {
+  // --simd is the 2D config's simd key (the 3D trial has no SIMD kernel)
+  std::vector<std::string> overrides = a.overrides;
+  if (!a.simd.empty() && model == "2d") overrides.push_back("simd=" + a.simd);
   // a trial config of the other model is reported as such
-  return load_trial_config_of_model(model, a.config, a.overrides, a.genotype, [&] {
-    return trial3d::load_eval_trial(model, a.config, a.overrides);
+  return load_trial_config_of_model(model, a.config, overrides, a.genotype, [&] {
+    return trial3d::load_eval_trial(model, a.config, overrides);
   });
 }
 
@@ -163,7 +167,8 @@ int run_eval(const EvalArgs& a) {
   std::printf("  %d trials on %s (seed %llu), torque budget %g N m s, time cap %g s\n",
               s.trials, et.preset.c_str(), static_cast<unsigned long long>(a.seed),
               et.torque_budget_Nms, et.time_cap_s);
-  std::printf("  wall time %.2f s (%.1f trials/s)\n", wall_s, wall_s > 0 ? s.trials / wall_s : 0.0);
+  std::printf("  wall time %.2f s (%.1f trials/s, trials on %s)\n", wall_s,
+              wall_s > 0 ? s.trials / wall_s : 0.0, et.runner->kernel().c_str());
   std::printf("  falls %d / %d = %.1f %%\n", s.falls, s.trials, s.fall_pct);
   std::printf("  end reasons:");
   for (const auto& [reason, name] : enum_names(trial::EndReason{}))
@@ -212,6 +217,7 @@ void register_eval(CLI::App& app, Command& cmd) {
   add_threads_option(*sub, args->threads,
                      "OpenMP threads (0: all, or OMP_NUM_THREADS); results do not depend on it")
       ->capture_default_str();
+  add_simd_option(*sub, args->simd);
   sub->add_option("--set", args->overrides,
                   "override a config key, e.g. --set torque_budget=1000 (repeatable)");
   sub->add_option("--out,-o", args->out, "per-trial CSV to write")->capture_default_str();

@@ -41,6 +41,7 @@ struct EvolveArgs {
   std::vector<std::string> overrides;
   std::string out;
   int threads = -1;
+  std::string simd;  // --simd (empty: the config's)
   bool force = false;
   parallel::mpi::Options mpi;
 };
@@ -79,9 +80,14 @@ void print_summary(const fs::path& dir) {
 
 // ---- MPI: what every rank of a session builds, and what rank 0 tells the user on a fault --------
 
+// --simd changes how the runner runs its trials, never their results, so neither the fingerprint
+// nor the run's config (and its checkpoint checks) see it
 parallel::mpi::SessionSetup mpi_session(const char* command, const evolve::ExperimentConfig& cfg,
-                                        int threads) {
-  return {evolve::make_experiment_runner(cfg), std::string(command) + "\n" + write_config(cfg),
+                                        int threads, const std::string& simd) {
+  evolve::ExperimentConfig run = cfg;
+  if (!simd.empty())
+    run.trial.simd = simd == "off" ? trial::SimdMode::off : trial::SimdMode::auto_select;
+  return {evolve::make_experiment_runner(run), std::string(command) + "\n" + write_config(cfg),
           threads >= 0 ? threads : cfg.threads};
 }
 
@@ -120,17 +126,19 @@ int serve_evolve(const EvolveArgs& a) {
         const auto cfg = a.resume.empty()
                              ? evolve::load_experiment_config(a.config, a.overrides)
                              : evolve::load_experiment_config((fs::path(run_dir) / "config.yaml").string());
-        return mpi_session("evolve", cfg, a.threads);
+        return mpi_session("evolve", cfg, a.threads, a.simd);
       },
       a.mpi);
 }
 
 int run_dir_experiment(const evolve::ExperimentConfig& cfg, std::uint64_t seed, const fs::path& dir,
-                       int threads, bool resume, const parallel::mpi::Options& mpi) {
-  auto ev = parallel::mpi::make_evaluator(mpi_session("evolve", cfg, threads), mpi_info(cfg, dir),
-                                          mpi);
-  std::fprintf(stderr, "lrwalk: run seed %llu -> %s\n", static_cast<unsigned long long>(seed),
-               dir.c_str());
+                       int threads, const std::string& simd, bool resume,
+                       const parallel::mpi::Options& mpi) {
+  auto session = mpi_session("evolve", cfg, threads, simd);
+  const std::string kernel = session.runner->kernel();
+  auto ev = parallel::mpi::make_evaluator(std::move(session), mpi_info(cfg, dir), mpi);
+  std::fprintf(stderr, "lrwalk: run seed %llu -> %s (trials on %s)\n",
+               static_cast<unsigned long long>(seed), dir.c_str(), kernel.c_str());
   const bool done = evolve::run_experiment(cfg, seed, dir.string(), *ev, resume, make_progress(),
                                            &g_stop);
   if (!done) return 130;
@@ -214,7 +222,7 @@ int run_evolve(const EvolveArgs& a) {
                          "a first line '# resolved config ...; run seed N' (written by lrwalk "
                          "evolve)",
                          "'" + first + "'");
-      const int rc = run_dir_experiment(cfg, seed, d, threads, true, a.mpi);
+      const int rc = run_dir_experiment(cfg, seed, d, threads, a.simd, true, a.mpi);
       if (rc) return rc;
     }
     return 0;
@@ -240,7 +248,7 @@ int run_evolve(const EvolveArgs& a) {
                           n.rfind("final_", 0) == 0 || n.rfind("elites_", 0) == 0;
         if (ours && e.is_regular_file()) fs::remove(e.path());
       }
-    const int rc = run_dir_experiment(cfg, seed, dir, a.threads, false, a.mpi);
+    const int rc = run_dir_experiment(cfg, seed, dir, a.threads, a.simd, false, a.mpi);
     if (rc) return rc;
   }
   return 0;
@@ -253,6 +261,7 @@ struct TournamentArgs {
   int tournament_terrains = 20;
   std::uint64_t seed = 12345;
   int threads = -1;
+  std::string simd;  // --simd (empty: the config's)
   parallel::mpi::Options mpi;
 };
 
@@ -263,7 +272,7 @@ int run_tournament(const TournamentArgs& a) {
         [&](const std::string&) {
           return mpi_session("tournament",
                              evolve::load_experiment_config((dir / "config.yaml").string()),
-                             a.threads);
+                             a.threads, a.simd);
         },
         a.mpi);
   const auto cfg = evolve::load_experiment_config((dir / "config.yaml").string());
@@ -276,7 +285,7 @@ int run_tournament(const TournamentArgs& a) {
     return std::string("the files this tournament re-run wrote so far are complete; run the "
                        "command again to redo it");
   };
-  auto ev = parallel::mpi::make_evaluator(mpi_session("tournament", cfg, a.threads), info, a.mpi);
+  auto ev = parallel::mpi::make_evaluator(mpi_session("tournament", cfg, a.threads, a.simd), info, a.mpi);
   const auto r = evolve::rerun_tournament(a.run_dir, stage, a.tournament_terrains, a.terrains,
                                           a.seed, *ev);
   const trial::TrialSummary s = trial::summarise(r.final_outcomes);
@@ -314,6 +323,7 @@ void register_evolve(CLI::App& app, Command& cmd) {
                                          "threads=N)");
   sub->add_option("--out,-o", a->out, "run directory (default runs/<config name>)");
   add_threads_option(*sub, a->threads, "threads (default: config's threads; 0 = all cores)");
+  add_simd_option(*sub, a->simd);
   sub->add_flag("--force", a->force, "overwrite an existing run directory");
   parallel::mpi::add_cli_options(*sub, a->mpi);
   sub->callback([&cmd, a] { cmd.run = [a] { return run_evolve(*a); }; });
@@ -334,6 +344,7 @@ void register_evolve(CLI::App& app, Command& cmd) {
       ->capture_default_str();
   add_seed_option(*ts, "--seed,-s", t->seed, "seed of the new terrains")->capture_default_str();
   add_threads_option(*ts, t->threads, "threads (0 = all cores)");
+  add_simd_option(*ts, t->simd);
   parallel::mpi::add_cli_options(*ts, t->mpi);
   ts->callback([&cmd, t] { cmd.run = [t] { return run_tournament(*t); }; });
 }

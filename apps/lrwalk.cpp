@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "lrwalk/core/error.hpp"
+#include "lrwalk/core/simd.hpp"
 #include "lrwalk/parallel/mpi_evaluator.hpp"
 
 namespace {
@@ -21,7 +22,10 @@ int run(int argc, char** argv) {
       "2012).\nSimulate, evolve and evaluate walkers from YAML configs. See README.md and docs/."};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("lrwalk " LRWALK_VERSION) +
-                                        (mpi::built_with_mpi() ? " (MPI)" : ""));
+                                        (mpi::built_with_mpi() ? " (MPI)" : "") +
+                                        "\n2D trials on SIMD lanes: " +
+                                        lrwalk::core::describe(lrwalk::core::best_simd_target()) +
+                                        " (--simd off: one at a time)");
   lrwalk::app::Command cmd;
   lrwalk::app::register_commands(app, cmd);
   try {

@@ -955,6 +955,19 @@ TEST(EvolveRun, SerialAndTwoOpenMpThreadsGiveIdenticalResults) {
   expect_same_outputs(reference_run(), dir);
 }
 
+TEST(EvolveRun, TrialsOneAtATimeGiveTheSameBytesAsOnSimdLanes) {
+  // the reference run batches its trials on SIMD lanes (simd: auto); this one runs them one by one
+  // on two threads, as `lrwalk evolve --simd off` does (the run's config stays as it is)
+  const fs::path dir = fresh_dir("simd_off");
+  const ExperimentConfig cfg = tiny_config();
+  trial::TrialConfig one_at_a_time = cfg.trial;
+  one_at_a_time.simd = trial::SimdMode::off;
+  auto ev = parallel::make_openmp_evaluator(trial::make_trial2d_runner(one_at_a_time), 2);
+  std::atomic<bool> stop{false};
+  EXPECT_TRUE(run_experiment(cfg, kSeed, dir.string(), *ev, false, Progress{}, &stop));
+  expect_same_outputs(reference_run(), dir);
+}
+
 TEST(EvolveRun, StopInTheLpdStageAndAtItsEndThenResumeEqualsUninterrupted) {
   const fs::path dir = fresh_dir("resume_lpd");
   const ExperimentConfig cfg = tiny_config();

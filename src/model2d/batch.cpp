@@ -89,7 +89,7 @@ void scatter_eval(const EvalLanes& ev, std::size_t used, DynamicsEval* out) {
 void step_batch_target(const Model2d& model, const terrain::Profile* const* grounds,
                        State2d* states, const Joint6* torques, std::size_t n,
                        const IntegratorConfig& config, bool joint_limits, StepStatus* status,
-                       DynamicsEval* evals) {
+                       DynamicsEval* evals, ContactFlags* touching) {
   for (std::size_t base = 0; base < n; base += kLanes) {
     const std::size_t used = n - base < kLanes ? n - base : kLanes;
     State2d* s = states + base;
@@ -135,6 +135,10 @@ void step_batch_target(const Model2d& model, const terrain::Profile* const* grou
       status[base + i] = ok ? StepStatus::ok : StepStatus::diverged;
     });
     if (evals != nullptr) scatter_eval(ev, used, evals + base);
+    if (touching != nullptr)
+      for (int cp = 0; cp < kNumContactPoints; ++cp)
+        scatter_mask(ev.contacts[cp].touching, used,
+                     [&](std::size_t i, bool v) { touching[base + i][cp] = v; });
   }
 }
 
@@ -152,24 +156,29 @@ HWY_EXPORT(step_batch_target);
 void step_batch(const core::SimdTarget& target, const Model2d& model,
                 std::span<const terrain::Profile* const> grounds, std::span<State2d> states,
                 std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
-                std::span<StepStatus> status, std::span<DynamicsEval> evals) {
+                std::span<StepStatus> status, std::span<DynamicsEval> evals,
+                std::span<ContactFlags> touching) {
   const std::size_t n = states.size();
   if (grounds.size() != n || torques.size() != n || status.size() != n ||
-      (!evals.empty() && evals.size() != n))
+      (!evals.empty() && evals.size() != n) || (!touching.empty() && touching.size() != n))
     throw std::invalid_argument("step_batch: spans of different sizes");
   for (const terrain::Profile* g : grounds)
     if (g == nullptr) throw std::invalid_argument("step_batch: a walker without ground");
   if (n == 0) return;
   if (config.method == IntegratorMethod::rk4) {
-    for (std::size_t i = 0; i < n; ++i)
-      status[i] = step(model, grounds[i], states[i], torques[i], config, joint_limits,
-                       evals.empty() ? nullptr : &evals[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      DynamicsEval ev;
+      status[i] = step(model, grounds[i], states[i], torques[i], config, joint_limits, &ev);
+      if (!evals.empty()) evals[i] = ev;
+      if (!touching.empty())
+        for (int cp = 0; cp < kNumContactPoints; ++cp) touching[i][cp] = ev.contacts[cp].touching;
+    }
     return;
   }
   const auto fn = core::target_entry(HWY_DISPATCH_TABLE(step_batch_target), target.hwy_target);
   if (fn == nullptr) throw std::invalid_argument("step_batch: target " + target.name + " not compiled");
   fn(model, grounds.data(), states.data(), torques.data(), n, config, joint_limits, status.data(),
-     evals.empty() ? nullptr : evals.data());
+     evals.empty() ? nullptr : evals.data(), touching.empty() ? nullptr : touching.data());
 }
 
 }  // namespace lrwalk::model2d

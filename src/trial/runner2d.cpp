@@ -1,6 +1,9 @@
 #include "lrwalk/trial/runner2d.hpp"
 
+#include <optional>
+
 #include "lrwalk/control/controller.hpp"
+#include "lrwalk/trial/batch_trial.hpp"
 #include "lrwalk/terrain/generate2d.hpp"
 #include "lrwalk/trial/evaluate.hpp"
 #include "lrwalk/trial/sensors.hpp"
@@ -22,20 +25,36 @@ class Trial2dRunner final : public TrialRunner {
     }
   }
   TrialOutcome run(const EvalTask& t) const override {
-    terrain::Terrain2dParams p = terrains_.at(static_cast<std::size_t>(t.terrain));
-    p.roughness_scale *= t.roughness;
-    Rng rng = task_terrain_rng(t);
-    const terrain::Profile ground = terrain::generate_profile(p, rng);
-    TrialConfig cfg = config_;
-    cfg.torque_budget_Nms = t.torque_budget_Nms;
-    const control::LinearReactiveController controller(*t.genotype);
-    return run_trial(model_, controller, ground, cfg);
+    TrialSetup setup;
+    prepare(t, setup);
+    return run_trial(model_, *setup.controller, setup.ground, setup.config);
   }
+  void run_batch(std::span<const EvalTask> tasks, std::span<TrialOutcome> out) const override {
+    if (!simd_ || tasks.size() < 2) return TrialRunner::run_batch(tasks, out);
+    run_trials_batched(*simd_, simd_->lanes, model_, config_,
+                       [&](std::size_t i, TrialSetup& s) { prepare(tasks[i], s); }, out);
+  }
+  std::string kernel() const override { return simd_ ? core::describe(*simd_) : "scalar"; }
+  std::size_t lanes() const override { return simd_ ? simd_->lanes : 1; }
   std::vector<std::string> terrain_names() const override { return names_; }
   const control::ChannelLayout& layout() const override { return sensor_layout(); }
 
  private:
+  // the terrain, controller and config of a task
+  void prepare(const EvalTask& t, TrialSetup& s) const {
+    terrain::Terrain2dParams p = terrains_.at(static_cast<std::size_t>(t.terrain));
+    p.roughness_scale *= t.roughness;
+    Rng rng = task_terrain_rng(t);
+    s.ground = terrain::generate_profile(p, rng);
+    s.config = config_;
+    s.config.torque_budget_Nms = t.torque_budget_Nms;
+    s.controller.emplace(*t.genotype);
+  }
+
   TrialConfig config_;
+  // the SIMD kernel of run_batch (none: simd off)
+  std::optional<core::SimdTarget> simd_ =
+      config_.simd == SimdMode::off ? std::nullopt : std::optional(core::best_simd_target());
   model2d::Model2d model_;
   std::vector<std::string> names_;
   std::vector<terrain::Terrain2dParams> terrains_;

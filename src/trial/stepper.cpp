@@ -80,16 +80,35 @@ bool Trial2dStepper::begin_step() {
 
 EndReason Trial2dStepper::advance(const Joint6& tau) {
   if (ended()) return reason_;
-  const long long k = k_++;
+  begin_advance(tau);
   // step (ev then holds the contacts of the state at the start of the step)
-  const Vec9 q_before = s_.q;
-  const Vec9 qd_before = s_.qd;
-  const double t_before = s_.t_s;
-  const double cost_before = acc_.torque_cost_Nms;
-  const StepStatus status = step(model_, &ground_, s_, tau, cfg_.integrator, cfg_.joint_limits, &ev_);
+  return finish_step(step(model_, &ground_, s_, tau, cfg_.integrator, cfg_.joint_limits, &ev_));
+}
+
+void Trial2dStepper::begin_advance(const Joint6& tau) {
+  tau_ = tau;
+  q_before_ = s_.q;
+  qd_before_ = s_.qd;
+  t_before_ = s_.t_s;
+  cost_before_ = acc_.torque_cost_Nms;
+}
+
+EndReason Trial2dStepper::end_advance(const State2d& stepped, StepStatus status,
+                                      const std::array<bool, kNumContactPoints>& touching) {
+  if (ended()) return reason_;
+  s_ = stepped;
+  // only the contacts' touching flags of the step's dynamics are read after it
+  for (int c = 0; c < kNumContactPoints; ++c) ev_.contacts[c].touching = touching[c];
+  return finish_step(status);
+}
+
+EndReason Trial2dStepper::finish_step(StepStatus status) {
+  const long long k = k_++;
+  const Joint6& tau = tau_;
+  const Vec9& q_before = q_before_;
   if (status == StepStatus::diverged) {  // a result, not a crash: the last sane state counts
     end_x_ = q_before[kX];
-    end_t_ = t_before;
+    end_t_ = t_before_;
     return reason_ = EndReason::diverged;
   }
 
@@ -99,11 +118,11 @@ EndReason Trial2dStepper::advance(const Joint6& tau) {
   acc_.add_step(tau, rate, dt_);
   const bool left_down = ev_.contacts[kHeelL].touching || ev_.contacts[kToeL].touching;
   const bool right_down = ev_.contacts[kHeelR].touching || ev_.contacts[kToeR].touching;
-  gait_.add_step(t_before, dt_, left_down, right_down, fc_.left_ankle_x_m, fc_.right_ankle_x_m);
+  gait_.add_step(t_before_, dt_, left_down, right_down, fc_.left_ankle_x_m, fc_.right_ankle_x_m);
   if (sink_ && to_sample_-- == 0) {
     to_sample_ = sink_every_ - 1;
-    sink_->record(KinematicsSample{t_before, q_before, qd_before, touching(), roles_, tau,
-                                   cost_before, q_before[kX]});
+    sink_->record(KinematicsSample{t_before_, q_before, qd_before_, touching(), roles_, tau,
+                                   cost_before_, q_before[kX]});
   }
 
   end_x_ = s_.q[kX];

@@ -8,6 +8,7 @@
 
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/terrain/presets.hpp"
+#include "lrwalk/trial/batch_trial.hpp"
 #include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/trial/stepper.hpp"
 
@@ -154,11 +155,7 @@ void KinematicsCsvWriter::record(const KinematicsSample& s) {
 TrialOutcome run_trial(const Model2d& model, const control::LinearReactiveController& controller,
                        const terrain::Profile& ground, const TrialConfig& cfg,
                        KinematicsSink* sink) {
-  const control::ChannelLayout& layout = controller.genotype().layout;
-  if (layout.num_inputs() != kNumInputs2d || layout.num_networks() != kNumNetworks2d)
-    throw std::invalid_argument("run_trial: the controller's layout is not the 2D layout (" +
-                                std::to_string(layout.num_inputs()) + " inputs, " +
-                                std::to_string(layout.num_networks()) + " networks)");
+  check_2d_controller(controller);
   // the loop: contacts -> roles -> sense (begin_step) -> controller -> joint torques -> step,
   // account, fall rules (advance)
   Trial2dStepper stepper(model, ground, cfg, sink);

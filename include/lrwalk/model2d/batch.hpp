@@ -7,6 +7,7 @@
 // width, the walker's position in the batch or its neighbours.
 #pragma once
 
+#include <array>
 #include <span>
 
 #include "lrwalk/core/simd.hpp"
@@ -17,11 +18,14 @@ namespace lrwalk::model2d {
 /// Steps states[i] on grounds[i] (not null) under torques[i] for every i, target.lanes walkers
 /// per instruction, each exactly as step(model, grounds[i], states[i], torques[i], config,
 /// joint_limits, &evals[i]) would. status[i] receives its StepStatus; evals (empty: not wanted)
-/// the dynamics at the start of its step. rk4 (validation only) is stepped walker by walker.
-/// All spans have the same size.
+/// the dynamics at the start of its step, touching (empty: not wanted) just which contact points
+/// those dynamics found touching. rk4 (validation only) is stepped walker by walker. All spans
+/// given have the same size.
+using ContactFlags = std::array<bool, kNumContactPoints>;
 void step_batch(const core::SimdTarget& target, const Model2d& model,
                 std::span<const terrain::Profile* const> grounds, std::span<State2d> states,
                 std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
-                std::span<StepStatus> status, std::span<DynamicsEval> evals = {});
+                std::span<StepStatus> status, std::span<DynamicsEval> evals = {},
+                std::span<ContactFlags> touching = {});
 
 }  // namespace lrwalk::model2d

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,16 @@ class TrialRunner {
  public:
   virtual ~TrialRunner() = default;
   virtual TrialOutcome run(const EvalTask& task) const = 0;
+  /// out[i] = run(tasks[i]) for every i, bit for bit; a runner may run them together (the 2D
+  /// runner steps them on SIMD lanes unless its config says `simd: off`). Default: one by one.
+  virtual void run_batch(std::span<const EvalTask> tasks, std::span<TrialOutcome> out) const {
+    for (std::size_t i = 0; i < tasks.size(); ++i) out[i] = run(tasks[i]);
+  }
+  /// The kernel run_batch uses, for --version and progress lines ("scalar" when none).
+  virtual std::string kernel() const { return "scalar"; }
+  /// How many trials run_batch runs at once (1: one at a time; the evaluators then hand out
+  /// single tasks).
+  virtual std::size_t lanes() const { return 1; }
   /// Called once on every thread before it runs tasks (e.g. ODE's per-thread data).
   virtual void prepare_thread() const {}
   /// The terrains EvalTask::terrain indexes, as preset names (for messages and checks).

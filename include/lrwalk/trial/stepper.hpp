@@ -32,6 +32,15 @@ class Trial2dStepper {
   /// Returns why the trial ended, EndReason::none while it goes on.
   EndReason advance(const model2d::Joint6& torque_Nm);
 
+  /// advance() in two halves around its integrator step, for a driver that steps many walkers
+  /// together (trial/batch_trial.hpp): begin_advance(tau), then the driver steps a copy of state()
+  /// exactly as advance() would (model2d::step_batch gives step()'s bits) and hands the stepped
+  /// state, the step's status and which contact points its dynamics found touching to
+  /// end_advance, which does the rest of advance(). Call begin_advance only while !ended().
+  void begin_advance(const model2d::Joint6& torque_Nm);
+  EndReason end_advance(const model2d::State2d& stepped, model2d::StepStatus status,
+                        const std::array<bool, model2d::kNumContactPoints>& touching);
+
   /// The roles and the raw sensor values (trial::sense) of the step begun last.
   const control::Roles& roles() const { return roles_; }
   const std::array<double, trial::kNumInputs2d>& raw_sensors() const { return raw_; }
@@ -73,6 +82,11 @@ class Trial2dStepper {
   std::array<double, trial::kNumInputs2d> raw_{};
   double airborne_s_ = 0.0;  // time since the last step with a foot on the ground
   long long k_ = 0;  // the step begun last
+  // the step under way (begin_advance to end_advance)
+  model2d::Joint6 tau_;
+  model2d::Vec9 q_before_, qd_before_;
+  double t_before_ = 0.0, cost_before_ = 0.0;
+  EndReason finish_step(model2d::StepStatus status);
   EndReason reason_ = EndReason::none;
   double end_x_, end_t_ = 0.0;
 };

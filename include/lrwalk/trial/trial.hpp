@@ -94,6 +94,13 @@ struct StartConfig {
   }
 };
 
+/// Whether the evaluators run 2D trials several at once on SIMD lanes (trial/batch_trial.hpp):
+/// the same bits either way; `off` runs them one by one (for comparison).
+enum class SimdMode { auto_select, off };
+constexpr auto enum_names(SimdMode) {
+  return std::array{std::pair{SimdMode::auto_select, "auto"}, std::pair{SimdMode::off, "off"}};
+}
+
 /// Everything about a trial except the controller and the terrain seed.
 struct TrialConfig {
   model2d::Human2dParams model;      ///< Tables 1 and 2 by default
@@ -109,6 +116,8 @@ struct TrialConfig {
   model2d::IntegratorConfig integrator;  ///< semi-implicit Euler, 0.2 ms, implicit damping
   FallConfig fall;
   StartConfig start;
+  /// auto: batched on the CPU's widest SIMD target; off: one trial at a time
+  SimdMode simd = SimdMode::auto_select;
   template <class V>
   void visit(V& v) {
     v("model", model);
@@ -121,6 +130,7 @@ struct TrialConfig {
     v("integrator", integrator);
     v("fall", fall);
     v("start", start);
+    v("simd", simd);
   }
 };
 

@@ -1,0 +1,137 @@
+// Batched 2D trials (trial/batch_trial.hpp) against the scalar trial: on random genotypes (a
+// shipped walker with noise: some walk, some fall at once, some slip or stall) on random terrains,
+// every outcome equals run_trial's bit for bit, for every compiled SIMD target and lane count;
+// the 2D runner and the evaluators give the same outcomes with simd auto and off, on 1 and 2
+// threads; and the config key takes only auto and off.
+#include "lrwalk/trial/batch_trial.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lrwalk/walker/walker.hpp"
+#include "lrwalk/core/error.hpp"
+#include "lrwalk/core/rng.hpp"
+#include "lrwalk/parallel/evaluator.hpp"
+#include "lrwalk/trial/runner2d.hpp"
+#include "lrwalk/trial/evaluate.hpp"
+
+namespace lrwalk::trial {
+namespace {
+
+const std::string kRoot = LRWALK_SOURCE_DIR;
+
+// n genotypes around a shipped LPD walker: noise of growing size on every unmasked weight
+std::vector<control::Genotype> random_genotypes(int n) {
+  const control::Genotype base =
+      walker::load_genotype(kRoot + "/configs/genotypes/paper2d/lpd_seed2.yaml");
+  Rng rng(StreamPurpose::test, {12, 3});
+  std::vector<control::Genotype> out;
+  for (int i = 0; i < n; ++i) {
+    control::Genotype g = base;
+    const double sd = 0.02 * (i % 6);  // 0: the walker itself
+    for (Eigen::Index r = 0; r < g.w_walk.rows(); ++r)
+      for (Eigen::Index c = 0; c < g.w_walk.cols(); ++c) {
+        g.w_walk(r, c) += sd * rng.normal();
+        g.w_init(r, c) += sd * rng.normal();
+      }
+    g.apply_mask();
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+void expect_same(const TrialOutcome& a, const TrialOutcome& b, const std::string& where) {
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  EXPECT_EQ(a.reason, b.reason) << where;
+  EXPECT_EQ(bits(a.fitness_m), bits(b.fitness_m)) << where;
+  EXPECT_EQ(bits(a.sim_time_s), bits(b.sim_time_s)) << where;
+  EXPECT_EQ(bits(a.torque_cost_Nms), bits(b.torque_cost_Nms)) << where;
+  EXPECT_EQ(bits(a.positive_work_J), bits(b.positive_work_J)) << where;
+  EXPECT_EQ(a.heel_strikes, b.heel_strikes) << where;
+  EXPECT_EQ(trials_csv_row(0, 0, a), trials_csv_row(0, 0, b)) << where;
+}
+
+TEST(BatchTrial, EveryTrialGetsRunTrialsBitsOnEveryTargetAndLaneCount) {
+  TrialConfig cfg;
+  cfg.torque_budget_Nms = 600;  // short trials of very different lengths
+  cfg.time_cap_s = 4.0;
+  const model2d::Model2d model = model2d::make_model(cfg.model);
+  const terrain::Terrain2dParams params = trial_terrain_params(cfg);
+  const std::vector<control::Genotype> genotypes = random_genotypes(19);
+  // the reference: run_trial one by one
+  std::vector<TrialOutcome> expected;
+  std::array<int, kNumEndReasons> reasons{};
+  for (std::size_t i = 0; i < genotypes.size(); ++i) {
+    const control::LinearReactiveController c(genotypes[i]);
+    expected.push_back(run_trial(model, c, trial_terrain(params, 9, static_cast<int>(i)), cfg));
+    ++reasons[static_cast<std::size_t>(expected.back().reason)];
+  }
+  // the scenario has walkers that spend their budget and walkers that fall
+  EXPECT_GT(reasons[static_cast<std::size_t>(EndReason::budget)], 0);
+  EXPECT_GT(genotypes.size() - reasons[static_cast<std::size_t>(EndReason::budget)], 3u);
+  const TrialSource source = [&](std::size_t i, TrialSetup& s) {
+    s.ground = trial_terrain(params, 9, static_cast<int>(i));
+    s.controller.emplace(genotypes[i]);
+    s.config = cfg;
+  };
+  for (const core::SimdTarget& t : core::supported_simd_targets()) {
+    for (const std::size_t lanes : {std::size_t{3}, t.lanes}) {
+      std::vector<TrialOutcome> out(genotypes.size());
+      run_trials_batched(t, lanes, model, cfg, source, out);
+      for (std::size_t i = 0; i < out.size(); ++i)
+        expect_same(expected[i], out[i],
+                    core::describe(t) + ", " + std::to_string(lanes) + " lanes, trial " + std::to_string(i));
+    }
+  }
+}
+
+TEST(BatchTrial, RunnerAndEvaluatorsGiveTheSameOutcomesWithSimdAutoAndOff) {
+  TrialConfig on;
+  on.time_cap_s = 5.0;
+  TrialConfig off = on;
+  off.simd = SimdMode::off;
+  const std::vector<control::Genotype> genotypes = random_genotypes(12);
+  std::vector<trial::EvalTask> tasks;
+  for (std::size_t i = 0; i < 30; ++i) {
+    trial::EvalTask t;
+    t.genotype = &genotypes[i % genotypes.size()];
+    t.terrain_key = {5, 1, i, 0};
+    t.torque_budget_Nms = i % 3 == 0 ? 400.0 : 1000.0;
+    t.roughness = 1.0 + 0.5 * static_cast<double>(i % 2);
+    tasks.push_back(t);
+  }
+  const auto runner_on = trial::make_trial2d_runner(on);
+  const auto runner_off = trial::make_trial2d_runner(off);
+  EXPECT_EQ(runner_off->kernel(), "scalar");
+  EXPECT_EQ(runner_on->kernel(), core::describe(core::best_simd_target()));
+  std::vector<TrialOutcome> reference(tasks.size());
+  for (std::size_t i = 0; i < tasks.size(); ++i) reference[i] = runner_off->run(tasks[i]);
+  for (const auto& runner : {runner_on, runner_off})
+    for (const int threads : {1, 2}) {
+      std::vector<TrialOutcome> out(tasks.size());
+      parallel::make_openmp_evaluator(runner, threads)->evaluate(tasks, out);
+      for (std::size_t i = 0; i < out.size(); ++i)
+        expect_same(reference[i], out[i],
+                    runner->kernel() + ", " + std::to_string(threads) + " threads, task " + std::to_string(i));
+    }
+}
+
+TEST(BatchTrial, SimdTakesAutoOrOffAndNothingElse) {
+  EXPECT_EQ(load_trial_config("", {"simd=off"}).simd, SimdMode::off);
+  EXPECT_EQ(load_trial_config("", {}).simd, SimdMode::auto_select);
+  try {
+    load_trial_config("", {"simd=avx512"});
+    ADD_FAILURE() << "simd=avx512 accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("simd"), std::string::npos) << m;
+    EXPECT_NE(m.find("off"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace lrwalk::trial
