@@ -6,11 +6,17 @@
 #include "lrwalk/trial/batch_trial.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <bit>
+#include <cstdlib>
 #include <cstdint>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "temp_dir.hpp"
 
 #include "lrwalk/walker/walker.hpp"
 #include "lrwalk/core/error.hpp"
@@ -118,6 +124,34 @@ TEST(BatchTrial, RunnerAndEvaluatorsGiveTheSameOutcomesWithSimdAutoAndOff) {
         expect_same(reference[i], out[i],
                     runner->kernel() + ", " + std::to_string(threads) + " threads, task " + std::to_string(i));
     }
+}
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(BatchTrial, EvalCsvIsByteIdenticalWithSimdAutoAndOffAndSaysWhichKernelRan) {
+  const test_util::TempDir dir("lrwalk_batch_trial", "eval");
+  const std::string base = std::string(LRWALK_BINARY) + " eval " + kRoot +
+                           "/configs/genotypes/paper2d/lpd_seed3.yaml -n 20 --seed 6 --set time_cap=8 -j 2 ";
+  const auto run = [&](const std::string& simd, const std::string& name) {
+    const std::string log = (dir.path() / (name + ".log")).string();
+    const std::string cmd = base + simd + " -o " + (dir.path() / (name + ".csv")).string() + " > " + log + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << file_text(log);
+    return file_text(log);
+  };
+  const std::string log_auto = run("", "auto");
+  const std::string log_off = run("--simd off", "off");
+  const std::string csv = file_text(dir.path() / "auto.csv");
+  EXPECT_GT(csv.size(), 200u);
+  EXPECT_EQ(csv, file_text(dir.path() / "off.csv"));
+  EXPECT_NE(log_auto.find("trials on " + core::describe(core::best_simd_target())), std::string::npos) << log_auto;
+  EXPECT_NE(log_off.find("trials on scalar"), std::string::npos) << log_off;
+  const std::string bad = base + "--simd fast -o " + (dir.path() / "bad.csv").string() + " > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
 }
 
 TEST(BatchTrial, SimdTakesAutoOrOffAndNothingElse) {
