@@ -1,5 +1,8 @@
 #include "lrwalk/core/rng.hpp"
 
+#include "lrwalk/core/detmath.hpp"
+#include "lrwalk/core/sincos.hpp"
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -74,11 +77,12 @@ double Rng::normal() {
   // Box-Muller on (0, 1] x [0, 1): u1 never 0, so the log is finite
   const double u1 = 1.0 - uniform();
   const double u2 = uniform();
-  const double r = std::sqrt(-2.0 * std::log(u1));
-  const double a = 2.0 * std::numbers::pi * u2;
-  spare_normal_ = r * std::sin(a);
+  // (log, sin and cos of lrwalk's own: the same draws with every C library, core/detmath.hpp)
+  const double r = std::sqrt(-2.0 * core::log(u1));
+  const core::SinCos sc = core::sin_cos(2.0 * std::numbers::pi * u2);
+  spare_normal_ = r * sc.sin;
   has_spare_ = true;
-  return r * std::cos(a);
+  return r * sc.cos;
 }
 
 double Rng::normal(double mean, double sd) { return mean + sd * normal(); }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "lrwalk/core/detmath.hpp"
 #include "lrwalk/core/rng.hpp"
 
 namespace lrwalk::evolve {
@@ -62,7 +63,7 @@ void mutate(Genotype& g, const StrategyConfig& cfg, Rng& rng) {
   for (int n = 0; n < nn; ++n) {
     double& a = g.learning_rate[n];
     if (cfg.alpha_mutation == AlphaMutation::lognormal) {
-      a *= std::exp(cfg.alpha_tau * rng.normal());
+      a *= core::exp(cfg.alpha_tau * rng.normal());
     } else {
       // reflected at 0 so that alpha stays > 0 with the same Gaussian step on both sides
       a = std::abs(a + cfg.sigma * rng.normal());

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "lrwalk/core/detmath.hpp"
 #include "lrwalk/core/sincos.hpp"
 
 namespace lrwalk::model2d {
@@ -120,7 +121,7 @@ double standing_lean_rad(const Model2d& model) {
                                          2 * p.shank.mass_kg * (ls - p.shank.com_m);
   const double x_mid = 0.5 * (model.heel_local_m.x() + model.toe_local_m.x());
   const double feet_moment = 2 * p.foot.mass_kg * model.foot_com_local_m.x();
-  return std::asin((model.total_mass_kg * x_mid - feet_moment) / mass_height_above_ankle);
+  return core::asin((model.total_mass_kg * x_mid - feet_moment) / mass_height_above_ankle);
 }
 
 State2d standing_state(const Model2d& model, double hip_x_m, double ground_y_m) {
