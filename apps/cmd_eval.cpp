@@ -127,9 +127,9 @@ int run_eval(const EvalArgs& a) {
 
   // outputs: every file is complete before it is renamed into place
   AtomicFile trials(a.out);
-  trials.stream() << trial::trials_csv_header();
+  trials.stream() << trial::eval_csv_header();
   for (int i = 0; i < a.terrains; ++i)
-    trials.stream() << trial::trials_csv_row(i, a.seed, outcomes[static_cast<std::size_t>(i)]);
+    trials.stream() << trial::eval_csv_row(i, a.seed, outcomes[static_cast<std::size_t>(i)]);
   std::unique_ptr<AtomicFile> kin;
   std::function<void(const std::string&)> write_terrain;  // the kinematics trial's ground
   if (want_kinematics) {
@@ -174,7 +174,20 @@ int run_eval(const EvalArgs& a) {
   for (const auto& [reason, name] : enum_names(trial::EndReason{}))
     if (s.end_reasons[static_cast<std::size_t>(reason)] > 0)
       std::printf(" %s %d", name, s.end_reasons[static_cast<std::size_t>(reason)]);
-  std::printf("\n\n  %-24s %12s %12s %6s\n", "all trials", "mean", "sd", "n");
+  std::printf("\n");
+  if (et.model == "3d") {
+    // the 3D trial classifies its falls (docs/MODEL3D.md "Fall causes")
+    std::printf("  fall causes:");
+    for (const auto& [cause, name] : enum_names(trial::FallCause{}))
+      if (cause != trial::FallCause::none && s.fall_causes[static_cast<std::size_t>(cause)] > 0)
+        std::printf(" %s %d", name, s.fall_causes[static_cast<std::size_t>(cause)]);
+    std::printf("\n  stance phases with a contact break: %d / %d = %.1f %%\n", s.stance_breaks,
+                s.stance_phases,
+                s.stance_phases > 0 ? 100.0 * s.stance_breaks / s.stance_phases : 0.0);
+    std::printf("  swing-foot scuffs: %d, %.3f per stance phase\n", s.swing_scuffs,
+                s.stance_phases > 0 ? static_cast<double>(s.swing_scuffs) / s.stance_phases : 0.0);
+  }
+  std::printf("\n  %-24s %12s %12s %6s\n", "all trials", "mean", "sd", "n");
   print_row("fitness (m)", s.fitness_m, "%.3f");
   print_row("C_mt (1)", s.cmt, "%.4f");
   print_row("speed (m/s)", s.mean_speed_mps, "%.3f");

@@ -627,12 +627,13 @@ TEST_F(EvalCli, EvaluatesAGenotypeFileAndWritesTrialsAndKinematics) {
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0],
             "trial,seed,fitness_m,fell,end_reason,cmt,speed_mps,step_length_m,double_stance_pct,"
-            "heel_strikes,torque_cost_Nms,sim_time_s");
+            "heel_strikes,torque_cost_Nms,sim_time_s,fall_cause,stance_phases,stance_breaks,"
+            "swing_scuffs");
   // the CSV rows are the library's outcomes for the same seed
   TrialConfig c = load_trial_config(src + "/configs/trial/paper2d_lpd.yaml", {"terrain.length=30"});
   const auto outcomes = evaluate_on_terrains(paper_pd_genotype(), c, 5, 3, 1);
   for (int i = 0; i < 3; ++i) {
-    std::string want = trials_csv_row(i, 5, outcomes[i]);
+    std::string want = eval_csv_row(i, 5, outcomes[i]);
     want.pop_back();  // newline
     EXPECT_EQ(rows[1 + i], want);
   }

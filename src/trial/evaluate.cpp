@@ -82,6 +82,10 @@ TrialSummary summarise(std::span<const TrialOutcome> outcomes) {
   for (const TrialOutcome& o : outcomes) {
     s.falls += o.fell ? 1 : 0;
     ++s.end_reasons[static_cast<std::size_t>(o.reason)];
+    ++s.fall_causes[static_cast<std::size_t>(o.fall_cause)];
+    s.stance_phases += o.stance_phases;
+    s.stance_breaks += o.stance_breaks;
+    s.swing_scuffs += o.swing_scuffs;
   }
   s.fall_pct = s.trials > 0 ? 100.0 * s.falls / s.trials : std::numeric_limits<double>::quiet_NaN();
   // one metric over all trials, or over the ones that did not fall
@@ -110,21 +114,49 @@ TrialSummary summarise(std::span<const TrialOutcome> outcomes) {
   return s;
 }
 
-std::string trials_csv_header() {
+namespace {
+
+CsvRow trials_header_row() {
   CsvRow r;
   for (const char* n : {"trial", "seed", "fitness_m", "fell", "end_reason", "cmt", "speed_mps",
                         "step_length_m", "double_stance_pct", "heel_strikes", "torque_cost_Nms",
                         "sim_time_s"})
     r.add(n);
-  return r.take();
+  return r;
 }
 
-std::string trials_csv_row(int index, std::uint64_t seed, const TrialOutcome& o) {
+CsvRow trials_row(int index, std::uint64_t seed, const TrialOutcome& o) {
   CsvRow r;
   r.add(index).add(std::to_string(seed)).add(o.fitness_m).add(o.fell ? 1 : 0);
   r.add(enum_name(o.reason)).add(o.cmt).add(o.mean_speed_mps).add(o.step_length_m);
   r.add(o.double_stance_pct).add(o.heel_strikes).add(o.torque_cost_Nms).add(o.sim_time_s);
-  return r.take();
+  return r;
+}
+
+}  // namespace
+
+std::string trials_csv_header() { return trials_header_row().take(); }
+
+std::string trials_csv_row(int index, std::uint64_t seed, const TrialOutcome& o) {
+  return trials_row(index, seed, o).take();
+}
+
+std::string eval_csv_header() {
+  return trials_header_row()
+      .add("fall_cause")
+      .add("stance_phases")
+      .add("stance_breaks")
+      .add("swing_scuffs")
+      .take();
+}
+
+std::string eval_csv_row(int index, std::uint64_t seed, const TrialOutcome& o) {
+  return trials_row(index, seed, o)
+      .add(enum_name(o.fall_cause))
+      .add(o.stance_phases)
+      .add(o.stance_breaks)
+      .add(o.swing_scuffs)
+      .take();
 }
 
 }  // namespace lrwalk::trial

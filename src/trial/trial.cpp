@@ -106,6 +106,7 @@ TrialOutcome trial_outcome(EndReason reason, double distance_m, double end_t_s,
   TrialOutcome out;
   out.reason = reason;
   out.fell = is_fall(reason);
+  out.fall_cause = out.fell ? FallCause::unclassified : FallCause::none;
   out.distance_m = distance_m;
   out.fitness_m = distance_m;
   out.sim_time_s = end_t_s;

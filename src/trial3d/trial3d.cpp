@@ -6,6 +6,7 @@
 
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/terrain/presets.hpp"
+#include "lrwalk/trial3d/fall_cause.hpp"
 #include "lrwalk/trial3d/sensors.hpp"
 
 namespace lrwalk::trial3d {
@@ -128,6 +129,7 @@ TrialOutcome run_trial3d(const control::LinearReactiveController& controller,
   trial::TrialAccounting acc;
   trial::GaitAccounting gait;
   trial::StallMonitor stall(cfg.stall, dt, x0);
+  FallCauseMonitor fall_cause(r.hip_position.z());
   control::Leg stance = cfg.start.pose.left_stance ? control::Leg::left : control::Leg::right;
   std::array<double, kNumInputs3d> raw{};
   std::array<double, kNumNetworks3d> tau_net{};
@@ -185,6 +187,8 @@ TrialOutcome run_trial3d(const control::LinearReactiveController& controller,
     angle_before = angle_after;
     acc.add_step(tau, rate, dt);
     gait.add_step(t_before, dt, foot_down(r, 0), foot_down(r, 1), ankle_x_l, ankle_x_r);
+    fall_cause.after_step({r.t_s, dt, {foot_down(r, 0), foot_down(r, 1)}, roles.stance, r.knee,
+                           {r.ankle_position[0].x(), r.ankle_position[1].x()}, r.hip_position.z()});
 
     end_x = r.hip_position.x();
     end_t = r.t_s;
@@ -212,8 +216,13 @@ TrialOutcome run_trial3d(const control::LinearReactiveController& controller,
     if (reason != EndReason::none) break;
   }
 
-  return trial::trial_outcome(reason, end_x - x0, end_t, acc, gait,
-                              world.total_mass_kg() * cfg.model.gravity_mps2);
+  TrialOutcome out = trial::trial_outcome(reason, end_x - x0, end_t, acc, gait,
+                                          world.total_mass_kg() * cfg.model.gravity_mps2);
+  out.fall_cause = fall_cause.cause(reason);
+  out.stance_phases = fall_cause.stance_phases();
+  out.stance_breaks = fall_cause.stance_breaks();
+  out.swing_scuffs = fall_cause.swing_scuffs();
+  return out;
 }
 
 // ---- the runner ---------------------------------------------------------------------------------

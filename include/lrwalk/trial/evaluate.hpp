@@ -55,6 +55,10 @@ struct TrialSummary {
   int falls = 0;
   double fall_pct = 0.0;  ///< 100 falls / trials (the stability metric of Section 3.3)
   std::array<int, kNumEndReasons> end_reasons{};  ///< count per EndReason (enum order)
+  std::array<int, kNumFallCauses> fall_causes{};  ///< count per FallCause (enum order)
+  int stance_phases = 0;  ///< sum over the trials (3D)
+  int stance_breaks = 0;  ///< stance phases with a contact break, sum over the trials (3D)
+  int swing_scuffs = 0;   ///< swing-foot scuffs, sum over the trials (3D)
   // over all trials
   MetricStats fitness_m, distance_m, cmt, mean_speed_mps, step_length_m, double_stance_pct,
       heel_strikes, torque_cost_Nms, sim_time_s;
@@ -64,8 +68,13 @@ struct TrialSummary {
 TrialSummary summarise(std::span<const TrialOutcome> outcomes);
 
 /// CSV of per-trial outcomes: trial, seed, fitness_m, fell, end_reason, cmt, speed_mps,
-/// step_length_m, double_stance_pct, heel_strikes, torque_cost_Nms, sim_time_s.
+/// step_length_m, double_stance_pct, heel_strikes, torque_cost_Nms, sim_time_s (a run
+/// directory's final_<stage>.csv).
 std::string trials_csv_header();
 std::string trials_csv_row(int index, std::uint64_t seed, const TrialOutcome& outcome);
+/// The CSV of `lrwalk eval`: the columns above, then fall_cause, stance_phases, stance_breaks,
+/// swing_scuffs.
+std::string eval_csv_header();
+std::string eval_csv_row(int index, std::uint64_t seed, const TrialOutcome& outcome);
 
 }  // namespace lrwalk::trial

@@ -180,6 +180,37 @@ constexpr bool is_fall(EndReason r) {
          r == EndReason::body_contact || r == EndReason::diverged || r == EndReason::torso_roll;
 }
 
+/// Why a walker fell, classified from the last moments of the trial (trial3d/fall_cause.hpp,
+/// rules in docs/MODEL3D.md "Fall causes"). The 2D trial does not classify: its falls are
+/// `unclassified`.
+enum class FallCause {
+  none,            ///< not a fall
+  unclassified,    ///< a fall of a trial that does not classify (2D)
+  rebound,         ///< flight: the last foot left the ground soon after touching down
+  running_flight,  ///< flight: the last foot pushed off after a full stance, hip moving up
+  flight,          ///< flight, neither a rebound nor a running flight
+  trip,            ///< any fall soon after the swing foot scuffed the ground
+  topple,          ///< torso roll beyond fall.max_torso_roll (sideways)
+  body_contact,    ///< a link other than the feet in the ground
+  collapse,        ///< hip below fall.min_hip_height
+  pitch_over,      ///< torso pitch beyond fall.max_torso_pitch
+  diverged,        ///< the simulation diverged
+};
+constexpr auto enum_names(FallCause) {
+  return std::array{std::pair{FallCause::none, "none"},
+                    std::pair{FallCause::unclassified, "unclassified"},
+                    std::pair{FallCause::rebound, "rebound"},
+                    std::pair{FallCause::running_flight, "running_flight"},
+                    std::pair{FallCause::flight, "flight"},
+                    std::pair{FallCause::trip, "trip"},
+                    std::pair{FallCause::topple, "topple"},
+                    std::pair{FallCause::body_contact, "body_contact"},
+                    std::pair{FallCause::collapse, "collapse"},
+                    std::pair{FallCause::pitch_over, "pitch_over"},
+                    std::pair{FallCause::diverged, "diverged"}};
+}
+inline constexpr int kNumFallCauses = 11;
+
 /// The result of one trial. Metrics that are undefined for a trial are NaN: cmt when the hip did
 /// not move forward, step_length with fewer than two alternating heel strikes, double_stance_pct
 /// before the first heel strike.
@@ -196,6 +227,10 @@ struct TrialOutcome {
   double sim_time_s = 0.0;        ///< simulated time at the end, s
   double distance_m = 0.0;        ///< hip x at the end minus hip x at the start, m
   double positive_work_J = 0.0;   ///< positive mechanical work of the six actuators, J
+  FallCause fall_cause = FallCause::none;  ///< why it fell (`unclassified` in 2D)
+  int stance_phases = 0;  ///< 3D: stance phases begun (touch-downs after >= 0.05 s in the air)
+  int stance_breaks = 0;  ///< 3D: stance phases in which the foot lost all contact for < 0.05 s
+  int swing_scuffs = 0;   ///< 3D: swing-foot scuffs (trial3d/fall_cause.hpp)
 };
 
 // ---- accounting (factored out of the loop so that it can be tested on its own) ------------------
