@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/walker/walker.hpp"
 #include "lrwalk/parallel/evaluator.hpp"
 #include "lrwalk/trial3d/fall_cause.hpp"
 #include "lrwalk/trial3d/trial3d.hpp"
@@ -153,7 +153,7 @@ TEST(FallCause, ContactBreaksAreCountedOncePerStancePhase) {
 // phases are the heel strikes plus the start stance (GaitAccounting starts with both feet down).
 TEST(FallCause, TheShippedWinnersFallsGetCausesThatAgreeWithTheirEndReasons) {
   const std::string src = LRWALK_SOURCE_DIR;
-  const control::Genotype g = control::load_genotype(src + "/docs/results/paper3d/medium_best_sil.yaml");
+  const control::Genotype g = walker::load_genotype(src + "/docs/results/paper3d/medium_best_sil.yaml");
   Trial3dConfig cfg = load_trial3d_config(src + "/configs/trial/paper3d.yaml");
   cfg.time_cap_s = 6.0;
   const auto runner = make_trial3d_runner(cfg);
