@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/parallel/evaluator.hpp"
@@ -80,21 +81,34 @@ TEST(Golden, ShippedPaper2dFilBest) {
 }
 
 // lrwalk eval configs/genotypes/flame_lpd.yaml -c configs/trial/paper3d.yaml -n 3 --seed 5
-//   --set time_cap=8
-TEST(Golden, FlameBootstrapOnSlightlyRoughTerrain) {
+//   --set time_cap=8 [overrides]
+void expect_flame_bootstrap(const std::vector<std::string>& overrides, const Golden (&golden)[3]) {
   const auto g = walker::load_genotype(kRoot + "/configs/genotypes/flame_lpd.yaml");
-  auto cfg = trial3d::load_trial3d_config(kRoot + "/configs/trial/paper3d.yaml", {"time_cap=8"});
+  std::vector<std::string> sets{"time_cap=8"};
+  sets.insert(sets.end(), overrides.begin(), overrides.end());
+  auto cfg = trial3d::load_trial3d_config(kRoot + "/configs/trial/paper3d.yaml", sets);
   const auto runner = trial3d::make_trial3d_runner(cfg);
-  const Golden golden[] = {
-      {14.122838187081378, 359.38833324376446, 8.000000000001005, trial::EndReason::time_cap},
-      {14.081620712007977, 358.2786091449782, 8.000000000001005, trial::EndReason::time_cap},
-      {9.613882568515834, 247.6270409397254, 5.79600000000027, trial::EndReason::flight}};
   runner->prepare_thread();
   for (int i = 0; i < 3; ++i) {
     const trial::EvalTask t{&g, {5, static_cast<std::uint64_t>(i), 0, 0}, cfg.torque_budget_Nms,
                                0, 1.0, 2};
     expect_golden(runner->run(t), golden[i], i);
   }
+}
+
+TEST(Golden, FlameBootstrapOnSlightlyRoughTerrain) {
+  expect_flame_bootstrap(
+      {}, {{14.122838187081378, 359.38833324376446, 8.000000000001005, trial::EndReason::time_cap},
+           {14.081620712007977, 358.2786091449782, 8.000000000001005, trial::EndReason::time_cap},
+           {9.613882568515834, 247.6270409397254, 5.79600000000027, trial::EndReason::flight}});
+}
+
+// the fast path (docs/MODEL3D.md "Speed"): other physics to rounding, so its own values
+TEST(Golden, FlameBootstrapOnSlightlyRoughTerrainFastPath) {
+  expect_flame_bootstrap({"model.grid_contact=true", "model.one_body_pelvis=true"},
+                         {{14.13692474194576, 359.91279041247805, 8.000000000001005, trial::EndReason::time_cap},
+                          {14.077118321211538, 358.0532839044363, 8.000000000001005, trial::EndReason::time_cap},
+                          {13.76357085620862, 356.47020219930306, 8.000000000001005, trial::EndReason::time_cap}});
 }
 
 }  // namespace

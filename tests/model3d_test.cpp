@@ -39,6 +39,13 @@ terrain::Heightfield flat_field(double z = 0.0) {
   return make_field(-1.0, -1.0, 41, 21, 0.1, [z](double, double) { return z; });
 }
 
+// the fast path (docs/MODEL3D.md "Speed")
+FlameParams fast_params() {
+  FlameParams p;
+  p.grid_contact = p.one_body_pelvis = true;
+  return p;
+}
+
 // both feet flat side by side, everything straight
 StartPose standing_pose() {
   StartPose p;
@@ -296,28 +303,31 @@ TEST(Model3dHipAdduction, BothLegsShareOneAngle) {
   EXPECT_LT(worst_add, 1e-3);
 }
 
+// on the current path and on the fast path
 TEST(Model3dStanding, DoubleStanceHoldsItsWeight) {
-  const FlameParams p;
-  ode_thread_init();
-  FlameWorld w(p, flat_field(), standing_pose());
-  EXPECT_NEAR(w.total_mass_kg(), p.total_mass_kg(), 1e-12);
-  EXPECT_NEAR(p.total_mass_kg(), 10.976, 1e-9);
-  EXPECT_NEAR(p.leg_length_m(), 0.65, 1e-12);
-  EXPECT_NEAR(w.readout().hip_position.z(), p.leg_length_m(), 1e-9);
-  const double z0 = w.readout().com.z();
-  const std::array<double, kNumActuators> target{};
-  for (int i = 0; i < 3000; ++i) ASSERT_EQ(w.step(hold(w.readout(), target, 100, 2)), StepStatus::ok) << i;
-  const Readout& r = w.readout();
-  const double weight = p.total_mass_kg() * p.gravity_mps2;
-  EXPECT_NEAR(r.ground_force_N.z(), weight, 0.005 * weight);
-  EXPECT_NEAR(r.ground_force_N.x(), 0.0, 0.01 * weight);
-  EXPECT_NEAR(r.ground_force_N.y(), 0.0, 0.01 * weight);
-  for (bool t : r.touching) EXPECT_TRUE(t);
-  // sinks by about the weight over the eight spheres' stiffness, stays upright
-  EXPECT_NEAR(z0 - r.com.z(), weight / (4 * p.contact.k_N_per_m), 3e-4);
-  EXPECT_NEAR(r.torso_pitch, 0.0, 0.01);
-  EXPECT_NEAR(r.torso_roll, 0.0, 0.01);
-  EXPECT_GT(r.body_clearance_m, 0.03);
+  for (const FlameParams& p : {FlameParams{}, fast_params()}) {
+    SCOPED_TRACE(p.grid_contact ? "fast path" : "current path");
+    ode_thread_init();
+    FlameWorld w(p, flat_field(), standing_pose());
+    EXPECT_NEAR(w.total_mass_kg(), p.total_mass_kg(), 1e-12);
+    EXPECT_NEAR(p.total_mass_kg(), 10.976, 1e-9);
+    EXPECT_NEAR(p.leg_length_m(), 0.65, 1e-12);
+    EXPECT_NEAR(w.readout().hip_position.z(), p.leg_length_m(), 1e-9);
+    const double z0 = w.readout().com.z();
+    const std::array<double, kNumActuators> target{};
+    for (int i = 0; i < 3000; ++i) ASSERT_EQ(w.step(hold(w.readout(), target, 100, 2)), StepStatus::ok) << i;
+    const Readout& r = w.readout();
+    const double weight = p.total_mass_kg() * p.gravity_mps2;
+    EXPECT_NEAR(r.ground_force_N.z(), weight, 0.005 * weight);
+    EXPECT_NEAR(r.ground_force_N.x(), 0.0, 0.01 * weight);
+    EXPECT_NEAR(r.ground_force_N.y(), 0.0, 0.01 * weight);
+    for (bool t : r.touching) EXPECT_TRUE(t);
+    // sinks by about the weight over the eight spheres' stiffness, stays upright
+    EXPECT_NEAR(z0 - r.com.z(), weight / (4 * p.contact.k_N_per_m), 3e-4);
+    EXPECT_NEAR(r.torso_pitch, 0.0, 0.01);
+    EXPECT_NEAR(r.torso_roll, 0.0, 0.01);
+    EXPECT_GT(r.body_clearance_m, 0.03);
+  }
 }
 
 // Sign conventions on the walker with gravity off: a positive torque on each actuator increases
@@ -469,14 +479,116 @@ TEST(Model3dDivergence, AbsurdTorqueIsDivergedNotACrash) {
   EXPECT_EQ(w2.step(nan), StepStatus::diverged);
 }
 
+// ---- the fast path (FlameParams::grid_contact, one_body_pelvis) ---------------------------------
+
+// The closed-form sphere-vs-grid contact is ODE's heightfield contact: on a bumpy, sloped field,
+// for spheres pressed up to 4 mm into the ground (or held up to 4 mm above it) at random places,
+// the same depth, normal and position to 1e-12 inside a face; on a cell edge or diagonal (where
+// two faces touch the sphere) the same depth to 5e-5 m, and over a convex edge, where ODE's
+// face test finds nothing, a contact on the face under the centre.
+TEST(Model3dFastPath, GridContactIsOdesHeightfieldContact) {
+  const auto f = [](double x, double y) {
+    return 0.03 * x - 0.02 * y + 0.015 * std::sin(7 * x) * std::cos(5 * y);
+  };
+  const terrain::Heightfield field = make_field(-1.0, -0.8, 41, 19, 0.1, f);
+  ode_thread_init();
+  dSpaceID space = dSimpleSpaceCreate(nullptr);
+  dSpaceSetCleanup(space, 0);
+  int compared = 0, same = 0, none = 0, edge_only = 0;
+  double worst = 0.0;
+  {
+    OdeGround ground(space, field);
+    const double r = 0.005;
+    dGeomID g = dCreateSphere(nullptr, r);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> ux(-0.7, 2.7), uy(-0.6, 0.8), ud(-0.004, 0.004);
+    for (int n = 0; n < 4000; ++n) {
+      // every fourth on a cell edge or diagonal
+      double x = ux(rng), y = uy(rng);
+      if (n % 4 == 1) x = -1.0 + 0.1 * std::round((x + 1.0) / 0.1);
+      if (n % 4 == 2) y = -0.8 + 0.1 * std::round((y + 0.8) / 0.1);
+      if (n % 4 == 3) y = -0.8 + (x + 1.0) - 0.1 * std::round((x + 1.0 - (y + 0.8)) / 0.1);
+      const double c[3] = {x, y, field.height(x, y) + r - ud(rng)};
+      dGeomSetPosition(g, c[0], c[1], c[2]);
+      dContactGeom a{}, b{};
+      const bool hit_ode = deepest_contact(g, ground.geom(), a);
+      const bool hit_grid = grid_sphere_contact(field, c, r, b);
+      if (!hit_ode && !hit_grid) {
+        ++none;
+        continue;
+      }
+      if (hit_ode != hit_grid) {
+        // ODE tests triangle faces (and vertices), not edges: over a convex edge, where the foot
+        // of the perpendicular misses both faces, it finds nothing; the grid takes the face
+        // under the centre. Only ever on an edge (n % 4 != 0 puts the sphere on one), shallow.
+        EXPECT_FALSE(hit_ode) << x << " " << y;
+        EXPECT_NE(n % 4, 0) << x << " " << y << " depth " << b.depth;
+        ++edge_only;
+        continue;
+      }
+      ++compared;
+      double diff = std::abs(a.depth - b.depth);
+      for (int k = 0; k < 3; ++k)
+        diff = std::max({diff, std::abs(a.normal[k] - b.normal[k]), std::abs(a.pos[k] - b.pos[k])});
+      if (n % 4 == 0) {
+        // inside a face: the same contact
+        EXPECT_LT(diff, 1e-12) << x << " " << y;
+        ++same;
+      } else {
+        // on an edge both faces touch: ODE may take the other one, as deep to 5e-5 m
+        EXPECT_LT(std::abs(a.depth - b.depth), 5e-5) << x << " " << y;
+        worst = std::max(worst, std::abs(a.depth - b.depth));
+      }
+    }
+    dGeomDestroy(g);
+  }
+  dSpaceDestroy(space);
+  EXPECT_GT(none, 100);
+  EXPECT_GT(same, 400);  // face samples compared
+  EXPECT_GT(compared, 1500);
+  EXPECT_LT(edge_only, 0.15 * compared) << edge_only << " of " << compared << ", worst " << worst;
+}
+
+// The one-body pelvis is the welded pair of hip links as one body: the same mass, centre of mass
+// and motion (to the solver's rounding) over a swinging start on a bumpy field.
+TEST(Model3dFastPath, OneBodyPelvisMovesLikeTheWeldedPair) {
+  FlameParams one;
+  one.one_body_pelvis = true;
+  ode_thread_init();
+  const terrain::Heightfield field = make_field(-1.0, -1.0, 41, 21, 0.1, [](double x, double y) {
+    return 0.01 * std::sin(3 * x) * std::cos(2 * y);
+  });
+  FlameWorld a(FlameParams{}, field, swinging_pose()), b(one, field, swinging_pose());
+  EXPECT_NEAR(a.total_mass_kg(), b.total_mass_kg(), 1e-12);
+  std::array<Vec3, kNumBodies> xa, xb;
+  std::array<Eigen::Vector4d, kNumBodies> qa, qb;
+  a.body_poses(xa, qa);
+  b.body_poses(xb, qb);
+  for (int k = 0; k < kNumBodies; ++k) EXPECT_LT((xa[k] - xb[k]).norm(), 1e-12) << k;
+  const std::array<double, kNumActuators> target{0.0, -0.2, 0.0, 0.1, 0.3, -0.5, 0.2};
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_EQ(a.step(hold(a.readout(), target, 20, 0.5)), StepStatus::ok);
+    ASSERT_EQ(b.step(hold(b.readout(), target, 20, 0.5)), StepStatus::ok);
+  }
+  const Readout &ra = a.readout(), &rb = b.readout();
+  EXPECT_LT((ra.com - rb.com).norm(), 1e-6);
+  EXPECT_NEAR(ra.torso_pitch, rb.torso_pitch, 1e-6);
+  EXPECT_NEAR(ra.torso_roll, rb.torso_roll, 1e-6);
+  EXPECT_NEAR(ra.hip_add, rb.hip_add, 1e-6);
+  EXPECT_NEAR(ra.knee[1], rb.knee[1], 1e-6);
+  a.body_poses(xa, qa);
+  b.body_poses(xb, qb);
+  for (int k = 0; k < kNumBodies; ++k) EXPECT_LT((xa[k] - xb[k]).norm(), 1e-6) << k;
+}
+
 // ---- determinism ----------------------------------------------------------------------------
-std::vector<double> run_trial(int seed, int steps) {
+std::vector<double> run_trial(int seed, int steps, const FlameParams& params = {}) {
   const terrain::Heightfield field = make_field(-1.0, -1.0, 41, 21, 0.1, [seed](double x, double y) {
     return 0.01 * std::sin(3 * x + seed) * std::cos(2 * y);
   });
   StartPose s = swinging_pose();
   s.hip_y_m = 0.01 * seed;
-  FlameWorld w(FlameParams{}, field, s);
+  FlameWorld w(params, field, s);
   std::vector<double> out;
   const std::array<double, kNumActuators> target{0.0, -0.2, 0.0, 0.1, 0.3, -0.5, 0.2};
   for (int i = 0; i < steps; ++i) {
@@ -490,11 +602,13 @@ std::vector<double> run_trial(int seed, int steps) {
   return out;
 }
 
+// trials 0, 1 on the current path, 2, 3 on the fast path
 TEST(Model3dDeterminism, TwoThreadsGiveBitwiseTheSameTrials) {
   constexpr int kTrials = 4, kSteps = 600;
+  const auto params = [](int t) { return t < 2 ? FlameParams{} : fast_params(); };
   ode_thread_init();
   std::vector<std::vector<double>> serial(kTrials), parallel(kTrials);
-  for (int t = 0; t < kTrials; ++t) serial[t] = run_trial(t, kSteps);
+  for (int t = 0; t < kTrials; ++t) serial[t] = run_trial(t, kSteps, params(t));
   int threads = 0;
 #pragma omp parallel num_threads(2)
   {
@@ -502,7 +616,7 @@ TEST(Model3dDeterminism, TwoThreadsGiveBitwiseTheSameTrials) {
 #pragma omp single
     threads = omp_get_num_threads();
 #pragma omp for schedule(static, 1)
-    for (int t = 0; t < kTrials; ++t) parallel[t] = run_trial(t, kSteps);
+    for (int t = 0; t < kTrials; ++t) parallel[t] = run_trial(t, kSteps, params(t));
   }
   EXPECT_EQ(threads, 2);
   for (int t = 0; t < kTrials; ++t) {

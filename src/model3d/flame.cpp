@@ -144,13 +144,15 @@ FlameWorld::FlameWorld(const FlameParams& params, const terrain::Heightfield& gr
   m.space = dSimpleSpaceCreate(nullptr);
   dSpaceSetCleanup(m.space, 0);
   m.contacts = dJointGroupCreate(0);
-  m.ground = std::make_unique<OdeGround>(m.space, ground);
+  if (!m.p.grid_contact) m.ground = std::make_unique<OdeGround>(m.space, ground);
   m.build(pose);
   for (int b = 0; b < kNumBodies; ++b) {
     dMass ms;
     dBodyGetMass(m.body[b], &ms);
-    m.mass_kg[static_cast<std::size_t>(b)] = ms.mass;
-    m.total_mass_kg += ms.mass;
+    // one pelvis body stands for both hip links: each gets half its mass (at its centre)
+    const bool pelvis = m.p.one_body_pelvis && (b == kHipLinkL || b == kHipLinkR);
+    m.mass_kg[static_cast<std::size_t>(b)] = pelvis ? 0.5 * ms.mass : ms.mass;
+    m.total_mass_kg += m.mass_kg[static_cast<std::size_t>(b)];
   }
   m.place(pose);
   m.diverged = !m.state_ok();
@@ -178,10 +180,26 @@ void FlameWorld::Impl::build(const StartPose&) {
   };
   make(kTorso, p.torso.mass_kg, p.torso.depth_m, p.torso.width_m, p.torso.length_m,
        {0, 0, p.torso.com_m});
-  make(kHipLinkL, p.hip_link.mass_kg, p.hip_link.depth_m, p.hip_link.length_m, p.hip_link.height_m,
-       {0, 0.25 * pw, 0});
-  make(kHipLinkR, p.hip_link.mass_kg, p.hip_link.depth_m, p.hip_link.length_m, p.hip_link.height_m,
-       {0, -0.25 * pw, 0});
+  if (p.one_body_pelvis) {
+    // the two hip link boxes as one body at the pelvis centre: their masses added about it
+    dBodyID id = dBodyCreate(world);
+    dMass total, half;
+    dMassSetZero(&total);
+    for (const double y : {0.25 * pw, -0.25 * pw}) {
+      dMassSetBoxTotal(&half, p.hip_link.mass_kg, p.hip_link.depth_m, p.hip_link.length_m,
+                       p.hip_link.height_m);
+      dMassTranslate(&half, 0, y, 0);
+      dMassAdd(&total, &half);
+    }
+    dBodySetMass(id, &total);
+    dBodySetPosition(id, 0, 0, 0);
+    body[kHipLinkL] = body[kHipLinkR] = id;
+  } else {
+    make(kHipLinkL, p.hip_link.mass_kg, p.hip_link.depth_m, p.hip_link.length_m,
+         p.hip_link.height_m, {0, 0.25 * pw, 0});
+    make(kHipLinkR, p.hip_link.mass_kg, p.hip_link.depth_m, p.hip_link.length_m,
+         p.hip_link.height_m, {0, -0.25 * pw, 0});
+  }
   for (int s = 0; s < 2; ++s) {
     const double y = (s == kSidesL ? 0.5 : -0.5) * pw;
     const Body thigh = s == kSidesL ? kThighL : kThighR;
@@ -268,9 +286,11 @@ void FlameWorld::Impl::build(const StartPose&) {
   dJointSetHingeParam(hip_add, dParamHiStop, p.hip_add_limit.max_rad);
   dJointSetHingeParam(hip_add, dParamStopERP, lim_ad.erp);
   dJointSetHingeParam(hip_add, dParamStopCFM, lim_ad.cfm);
-  pelvis_fixed = dJointCreateFixed(world, nullptr);
-  dJointAttach(pelvis_fixed, body[kHipLinkR], body[kHipLinkL]);
-  dJointSetFixed(pelvis_fixed);
+  if (!p.one_body_pelvis) {
+    pelvis_fixed = dJointCreateFixed(world, nullptr);
+    dJointAttach(pelvis_fixed, body[kHipLinkR], body[kHipLinkL]);
+    dJointSetFixed(pelvis_fixed);
+  }
 }
 
 // Moves the bodies from the zero pose into the start pose: the chain built from the pelvis with
@@ -288,8 +308,10 @@ void FlameWorld::Impl::place(const StartPose& pose) {
   rot[kTorso] = R_pelvis * roll_rot(-pose.hip_add_rad);
   pos[kTorso] = rot[kTorso] * Vec3(0, 0, p.torso.com_m);
   rot[kHipLinkL] = rot[kHipLinkR] = R_pelvis;
-  pos[kHipLinkL] = R_pelvis * Vec3(0, 0.25 * pw, 0);
-  pos[kHipLinkR] = R_pelvis * Vec3(0, -0.25 * pw, 0);
+  // (one pelvis body: both entries are that body, at the pelvis centre)
+  const double link_y = p.one_body_pelvis ? 0.0 : 0.25 * pw;
+  pos[kHipLinkL] = R_pelvis * Vec3(0, link_y, 0);
+  pos[kHipLinkR] = R_pelvis * Vec3(0, -link_y, 0);
   for (int s = 0; s < 2; ++s) {
     const bool stance = s == st;
     const double q_hip = stance ? pose.stance_hip_rad : pose.swing_hip_rad;
@@ -374,11 +396,15 @@ void FlameWorld::Impl::collide() {
   r.touching.fill(false);
   const double k = 0.5 * p.contact.k_N_per_m, c = 0.5 * p.contact.c_Ns_per_m;
   for (int i = 0; i < kSpheres; ++i) {
+    const dGeomID s = sphere[static_cast<std::size_t>(i)];
     dContactGeom g;
-    if (!deepest_contact(sphere[static_cast<std::size_t>(i)], ground->geom(), g)) continue;
+    const bool hit = p.grid_contact
+                         ? grid_sphere_contact(field, dGeomGetPosition(s), p.contact.sphere_radius_m, g)
+                         : deepest_contact(s, ground->geom(), g);
+    if (!hit) continue;
     const dContact contact = soft_contact(g, k, c, p.contact.mu, p.dt_s);
     dJointID j = dJointCreateContact(world, contacts, &contact);
-    dJointAttach(j, dGeomGetBody(g.g1), dGeomGetBody(g.g2));
+    dJointAttach(j, dGeomGetBody(s), nullptr);  // the foot and the static ground
     dJointSetFeedback(j, &feedback[static_cast<std::size_t>(n_contacts)]);
     ++n_contacts;
     // sphere i: foot i / 4, heel for corners 0, 1 and toe for 2, 3
@@ -484,10 +510,19 @@ const Readout& FlameWorld::readout() const { return impl_->r; }
 
 void FlameWorld::body_poses(std::array<Vec3, kNumBodies>& position,
                             std::array<Eigen::Vector4d, kNumBodies>& quaternion) const {
+  const Impl& m = *impl_;
   for (int b = 0; b < kNumBodies; ++b) {
-    position[static_cast<std::size_t>(b)] = vec(dBodyGetPosition(impl_->body[b]));
-    const dReal* q = dBodyGetQuaternion(impl_->body[b]);
+    position[static_cast<std::size_t>(b)] = vec(dBodyGetPosition(m.body[b]));
+    const dReal* q = dBodyGetQuaternion(m.body[b]);
     quaternion[static_cast<std::size_t>(b)] = {q[0], q[1], q[2], q[3]};
+  }
+  if (m.p.one_body_pelvis) {
+    // the hip links' centres on the one pelvis body
+    dVector3 x;
+    for (const auto [b, y] : {std::pair{kHipLinkL, 0.25}, std::pair{kHipLinkR, -0.25}}) {
+      dBodyGetRelPointPos(m.body[b], 0, y * m.p.pelvis_width_m, 0, x);
+      position[static_cast<std::size_t>(b)] = vec(x);
+    }
   }
 }
 

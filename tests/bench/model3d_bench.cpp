@@ -4,7 +4,8 @@
 // heightfield, dWorldStep, readout), so the Time column and the per_step counter are the time of
 // one step. The cases, on a 201 x 201 heightfield (0.1 m spacing, gentle bumps):
 //   BM_Flame3dStandingStep   double stance, both feet flat, every joint held by PD torques at the start
-//                     angles (8 contacts per step);
+//                     angles (8 contacts per step); argument 0-3: the model path (bit 1 grid
+//                     contact, bit 2 one-body pelvis);
 //   BM_Flame3dSwingingStep   left stance, the right leg swinging forward from a start pose with the
 //                     walker rotating about the stance ankle; weak PD towards a walking posture;
 //                     the world is rebuilt every 0.4 s of simulated time (before it falls), the
@@ -56,7 +57,10 @@ void set_step_counters(benchmark::State& st) {
 void BM_Flame3dStandingStep(benchmark::State& st) {
   ode_thread_init();
   const terrain::Heightfield field = bench_field();
-  FlameWorld w(FlameParams{}, field, StartPose{});
+  FlameParams p;  // the argument picks the path as in BM_Trial3dBootstrapWalker
+  p.grid_contact = (st.range(0) & 1) != 0;
+  p.one_body_pelvis = (st.range(0) & 2) != 0;
+  FlameWorld w(p, field, StartPose{});
   const std::array<double, kNumActuators> target{};
   for (auto _ : st) {
     if (w.step(pd(w.readout(), target, 100, 2)) != StepStatus::ok) {
@@ -67,7 +71,7 @@ void BM_Flame3dStandingStep(benchmark::State& st) {
   }
   set_step_counters(st);
 }
-BENCHMARK(BM_Flame3dStandingStep);
+BENCHMARK(BM_Flame3dStandingStep)->DenseRange(0, 3);
 
 void BM_Flame3dSwingingStep(benchmark::State& st) {
   ode_thread_init();

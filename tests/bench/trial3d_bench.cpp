@@ -2,6 +2,9 @@
 // on slightly rough heightfields, one trial per iteration on a fixed set of terrains (the
 // terrain generation is timed too, as in evolution). Counters: trials/s, simulated steps/s and
 // ns per simulated step, to set against BM_Flame3dStandingStep (bare ODE steps) of the same run.
+// The argument picks the model path (docs/MODEL3D.md "Speed"): 0 the current one, 1 the
+// closed-form grid contact only, 2 the one-body pelvis only, 3 both (the fast path); compare
+// ns_per_step within one run (scripts/bench.sh --benchmark_filter=Trial3d).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -17,7 +20,9 @@ namespace {
 void BM_Trial3dBootstrapWalker(benchmark::State& st) {
   const control::Genotype g =
       walker::load_genotype(std::string(LRWALK_SOURCE_DIR) + "/configs/genotypes/flame_lpd.yaml");
-  const trial3d::Trial3dConfig cfg;
+  trial3d::Trial3dConfig cfg;
+  cfg.model.grid_contact = (st.range(0) & 1) != 0;
+  cfg.model.one_body_pelvis = (st.range(0) & 2) != 0;
   const auto runner = trial3d::make_trial3d_runner(cfg);
   runner->prepare_thread();
   std::uint64_t i = 0;
@@ -35,7 +40,7 @@ void BM_Trial3dBootstrapWalker(benchmark::State& st) {
   st.counters["ns_per_step"] = benchmark::Counter(
       steps * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_Trial3dBootstrapWalker)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Trial3dBootstrapWalker)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lrwalk

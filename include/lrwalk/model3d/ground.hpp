@@ -31,6 +31,17 @@ class OdeGround {
 /// the contact stiffness per sphere well defined.
 bool deepest_contact(dGeomID geom, dGeomID ground, dContactGeom& out);
 
+/// The deepest contact of a sphere (centre, radius) with the heightfield's surface as ODE
+/// triangulates it (each cell split along its (i, j)-(i+1, j+1) diagonal), in closed form: the
+/// face contact of every triangle under the sphere's footprint whose plane the sphere reaches
+/// and whose face holds the foot of the perpendicular from the centre (ODE's pass over triangle
+/// planes), deepest first; if none holds it, the triangle under the centre. The contact is ODE's
+/// sphere-plane one (normal out of the ground, position centre - radius normal, depth radius
+/// minus the centre's distance to the plane) with g1 = sphere (body 1) and g2 = 0. No contact
+/// outside the grid. Used instead of dCollide by the fast path (FlameParams::grid_contact).
+bool grid_sphere_contact(const terrain::Heightfield& field, const double centre[3], double radius_m,
+                         dContactGeom& out);
+
 /// The soft contact joint data for one contact point carrying spring k and damper c with
 /// Coulomb friction mu (dContactApprox1: the friction bound is mu times the normal force).
 dContact soft_contact(const dContactGeom& g, double k_N_per_m, double c_Ns_per_m, double mu,

@@ -136,6 +136,13 @@ struct FlameParams {
   double world_cfm = 1e-10;   ///< CFM of the ordinary joint rows (ODE default, double precision)
   double max_speed_mps = 50;          ///< any body faster than this: diverged
   double max_angular_speed_radps = 500;
+  /// The fast path (docs/MODEL3D.md "Speed"), each part on its own: the sole spheres' contacts
+  /// from the closed-form sphere-vs-grid collider (grid_sphere_contact) instead of ODE's
+  /// heightfield collider (and no ODE heightfield is built) ...
+  bool grid_contact = false;
+  /// ... and the two hip links as one rigid pelvis body (the same mass and inertia) instead of
+  /// two bodies welded by a fixed joint (one body and six constraint rows fewer in dWorldStep).
+  bool one_body_pelvis = false;
 
   template <class V>
   void visit(V& v) {
@@ -157,6 +164,8 @@ struct FlameParams {
     v("world_cfm", world_cfm, between(0, 1));
     v("max_speed", max_speed_mps, above(0, "m/s"));
     v("max_angular_speed", max_angular_speed_radps, above(0, "rad/s"));
+    v("grid_contact", grid_contact);
+    v("one_body_pelvis", one_body_pelvis);
   }
 
   /// Hip height standing straight on flat ground (sole to hip joint), m: thigh + shank + ankle
