@@ -968,6 +968,35 @@ TEST(EvolveRun, TrialsOneAtATimeGiveTheSameBytesAsOnSimdLanes) {
   expect_same_outputs(reference_run(), dir);
 }
 
+// A stage's work_budget (docs/REPRODUCTION.md E8) acts like trial.work_budget for that stage's
+// evaluations: the same runs whichever way it is given (but for the resolved config and its hash
+// in the checkpoint), and they differ from the reference run without it.
+TEST(Experiment, AStageWorkBudgetActsLikeTheTrialOne) {
+  const fs::path by_trial = fresh_dir("work_trial"), by_stage = fresh_dir("work_stage");
+  ASSERT_TRUE(run(tiny_config({"trial.work_budget=30"}), by_trial, false, 2));
+  ExperimentConfig staged = tiny_config();
+  for (auto& st : staged.stages) st.work_budget_J = 30.0;
+  ASSERT_TRUE(run(staged, by_stage, false, 2));
+  auto a = outputs(by_trial), b = outputs(by_stage), ref = outputs(reference_run());
+  for (const char* name : {"config.yaml", "checkpoint.yaml"}) {
+    a.erase(name);
+    b.erase(name);
+    ref.erase(name);
+  }
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a.at("generations.csv"), ref.at("generations.csv"));
+}
+
+TEST(Experiment, A3dRunRefusesAStageWorkBudget) {
+  const std::string cfg = std::string(LRWALK_SOURCE_DIR) + "/configs/paper3d/quick.yaml";
+  try {
+    (void)load_experiment_config(cfg, {"stages[0].work_budget=100"});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("work_budget"), std::string::npos) << e.what();
+  }
+}
+
 TEST(EvolveRun, StopInTheLpdStageAndAtItsEndThenResumeEqualsUninterrupted) {
   const fs::path dir = fresh_dir("resume_lpd");
   const ExperimentConfig cfg = tiny_config();

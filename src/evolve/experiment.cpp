@@ -50,6 +50,9 @@ ExperimentConfig load_experiment_config(const std::string& path,
     const int ln = detail::node_line(doc.root["stages"][s]);
     if (st.name.empty() || !names.insert(st.name).second)
       throw InputError(doc.file, ln, key + ".name", "a unique stage name", "'" + st.name + "'");
+    if (c.trial3d && st.work_budget_J)
+      throw InputError(doc.file, ln, key + ".work_budget", "no work_budget in a 3D run (the 3D "
+                       "trial has only the torque budget)", std::to_string(*st.work_budget_J));
     if (c.trial3d && st.init == StageInit::pd)
       throw InputError(doc.file, ln, key + ".init",
                        "bootstrap (Section 2.7.4: 3D runs start from a hand-chosen genotype, "
@@ -544,7 +547,7 @@ StageResult tournament(const std::vector<Genotype>& elites, const std::vector<lo
       tasks.push_back({&elites[c],
                        {seed, static_cast<std::uint64_t>(stage_index), static_cast<std::uint64_t>(j),
                         static_cast<std::uint64_t>(trial::TerrainKind::tournament)},
-                       st.torque_budget_Nms, terrain, roughness});
+                       st.torque_budget_Nms, terrain, roughness, 4, st.work_budget_J.value_or(-1.0)});
   std::vector<TrialOutcome> out(tasks.size());
   ev.evaluate(tasks, out);
   std::string csv = "candidate,generation,mean_fitness_m,sd_fitness_m,fall_pct\n";
@@ -574,7 +577,7 @@ StageResult tournament(const std::vector<Genotype>& elites, const std::vector<lo
       ft.push_back({&r.winner,
                     {seed, static_cast<std::uint64_t>(stage_index), static_cast<std::uint64_t>(j),
                      static_cast<std::uint64_t>(trial::TerrainKind::final)},
-                    st.torque_budget_Nms, terrain, roughness});
+                    st.torque_budget_Nms, terrain, roughness, 4, st.work_budget_J.value_or(-1.0)});
     r.final_outcomes.resize(ft.size());
     ev.evaluate(ft, r.final_outcomes);
     std::string fcsv = trial::trials_csv_header();
@@ -777,7 +780,8 @@ bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::
         tasks[i] = {&s.population[i],
                     {seed, static_cast<std::uint64_t>(s.generation), i,
                      static_cast<std::uint64_t>(trial::TerrainKind::evolution)},
-                    st.torque_budget_Nms, evolution_terrain, st.roughness_at(s.stage_generation)};
+                    st.torque_budget_Nms, evolution_terrain, st.roughness_at(s.stage_generation), 4,
+                    st.work_budget_J.value_or(-1.0)};
       std::vector<TrialOutcome> out(tasks.size());
       ev.evaluate(tasks, out);
       s.evaluations += static_cast<long long>(tasks.size());

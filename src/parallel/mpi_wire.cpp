@@ -8,7 +8,7 @@ static_assert(std::is_trivially_copyable_v<trial::TrialOutcome>,
               "TrialOutcome is sent between MPI ranks as bytes");
 static_assert(std::is_trivially_copyable_v<WireTask>);
 // a field added to EvalTask must be added to WireTask, to_wire and from_wire as well
-static_assert(sizeof(EvalTask) == 72, "EvalTask changed: update WireTask, to_wire and from_wire");
+static_assert(sizeof(EvalTask) == 80, "EvalTask changed: update WireTask, to_wire and from_wire");
 
 namespace {
 
@@ -150,6 +150,7 @@ WireTask to_wire(const EvalTask& t, std::uint32_t genotype) {
   w.terrain_key = t.terrain_key;
   w.torque_budget_Nms = t.torque_budget_Nms;
   w.roughness = t.roughness;
+  w.work_budget_J = t.work_budget_J;
   return w;
 }
 
@@ -161,6 +162,7 @@ EvalTask from_wire(const WireTask& w, const control::Genotype* genotype) {
   t.terrain = w.terrain;
   t.roughness = w.roughness;
   t.key_size = w.key_size;
+  t.work_budget_J = w.work_budget_J;
   return t;
 }
 

@@ -48,6 +48,7 @@ class Trial2dRunner final : public TrialRunner {
     s.ground = terrain::generate_profile(p, rng);
     s.config = config_;
     s.config.torque_budget_Nms = t.torque_budget_Nms;
+    if (t.work_budget_J >= 0.0) s.config.work_budget_J = t.work_budget_J;
     s.controller.emplace(*t.genotype);
   }
 

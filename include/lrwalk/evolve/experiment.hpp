@@ -90,6 +90,10 @@ struct StageConfig {
   std::optional<double> bootstrap_learning_rate;
   int generations = 500;             ///< length (for pruning stages: the maximum)
   double torque_budget_Nms = 3000;   ///< C_tau of every evaluation (3000 LPD, 1000 others)
+  /// Positive-work budget of every evaluation of the stage, J (2D only; not the paper's: a trial
+  /// also ends once its actuators' positive work reaches it, docs/REPRODUCTION.md E8); absent:
+  /// trial.work_budget (0 = off).
+  std::optional<double> work_budget_J;
   StrategyConfig strategy;
   std::optional<PruneConfig> prune;
   TournamentConfig tournament;
@@ -112,6 +116,7 @@ struct StageConfig {
     v("bootstrap_learning_rate", bootstrap_learning_rate, above(0));
     v("generations", generations, between(1, 1e7));
     v("torque_budget", torque_budget_Nms, above(0, "N m s"));
+    v("work_budget", work_budget_J, at_least(0, "J"));
     v("strategy", strategy);
     v("prune", prune);
     v("tournament", tournament);

@@ -129,6 +129,7 @@ struct WireTask {
   std::array<std::uint64_t, 4> terrain_key{};
   double torque_budget_Nms = 0;
   double roughness = 1;
+  double work_budget_J = -1;
 };
 
 /// A chunk: tasks [begin, begin + tasks.size()) of batch `batch`, with the genotypes (as

@@ -32,6 +32,9 @@ struct EvalTask {
   /// How many elements of terrain_key make the key: 4 (evolution), 2 for `lrwalk eval`'s
   /// {seed, trial} (trial/evaluate.hpp).
   int key_size = 4;
+  /// The positive-work budget of this trial, J (2D; TrialConfig::work_budget_J, 0 = off); < 0:
+  /// the runner's trial config's (an evolution stage without `work_budget` of its own).
+  double work_budget_J = -1.0;
 };
 
 /// Kinds of terrain keys (the last element of EvalTask::terrain_key).
