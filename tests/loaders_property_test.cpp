@@ -1,17 +1,24 @@
 // A property test of the loaders: every shipped config, genotype, mask, model, terrain preset and
-// the survival table, mutated thousands of times (lines deleted, duplicated, moved; values
-// replaced by other types and numeric extremes; random bytes; truncation; indentation), either
-// loads or fails with an InputError (exit 2 in the tool) carrying a message. Any other exception
-// (exit 1, "internal error") fails the test, and a crash or hang fails it under ctest. In-process
-// for speed; a smaller sample goes through the binary to check the exit codes themselves.
+// the survival table, and the checkpoint of a small run directory, mutated thousands of times
+// (lines deleted, duplicated, moved; values replaced by other types and numeric extremes; random
+// bytes; truncation; indentation), either loads or fails with an InputError (exit 2 in the tool)
+// carrying a message. Any other exception (exit 1, "internal error") fails the test, and a crash
+// or hang fails it under ctest. Most mutated checkpoints get their checksum recomputed, so that
+// the semantic checks behind it are reached and a resume that passes them runs to the end.
+// In-process for speed; a smaller sample goes through the binary to check the exit codes
+// themselves.
 #include <sys/wait.h>
+
+#include <atomic>
 
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -28,6 +35,8 @@
 #include "lrwalk/model2d/params.hpp"
 #include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/model3d/params.hpp"
+#include "lrwalk/parallel/evaluator.hpp"
+#include "lrwalk/trial/runner2d.hpp"
 #include "lrwalk/sim/simulation.hpp"
 #include "lrwalk/terrain/presets.hpp"
 #include "lrwalk/trial/trial.hpp"
@@ -270,6 +279,163 @@ TEST(LoadersProperty, TheBinaryAnswersMutatedInputsWithExitZeroOrTwo) {
       if (rc == 2) {
         EXPECT_NE(printed.find("error"), std::string::npos) << printed;
       }
+    }
+  }
+}
+
+// ---- the checkpoint of a run directory ------------------------------------------------------------
+
+// Three short stages (pd init, bootstrap, carry) on tiny populations: a resume that passes the
+// checks runs the rest in well under a second.
+constexpr const char* kRunConfig = R"(seed: 5
+threads: 1
+checkpoint_every: 1
+trial:
+  terrain: {preset: paper2d, length: 5}
+  time_cap: 0.4
+stages:
+  - name: lpd
+    mask: lpd
+    init: pd
+    generations: 2
+    torque_budget: 3000
+    strategy: {population: 4, sigma: 0.05}
+    tournament: {elites: 2, terrains: 1, final_terrains: 1}
+  - name: fil
+    mask: fil
+    init: bootstrap
+    generations: 2
+    torque_budget: 1000
+    strategy: {population: 4, sigma: 0.005}
+    tournament: {elites: 2, terrains: 1, final_terrains: 1}
+  - name: post
+    init: carry
+    generations: 2
+    torque_budget: 1000
+    strategy: {population: 4, sigma: 0.005}
+    tournament: {elites: 1, terrains: 1, final_terrains: 1}
+)";
+
+// Runs or resumes the run directory `dir` (its config: `config`, or dir/config.yaml on resume),
+// stopping cleanly after the generation `stop_after` of the run when it is >= 0.
+bool run_dir(const fs::path& dir, const std::string& config, bool resume, long long stop_after = -1) {
+  const evolve::ExperimentConfig cfg = evolve::load_experiment_config(config);
+  auto ev = parallel::make_serial_evaluator(trial::make_trial2d_runner(cfg.trial));
+  std::atomic<bool> stop{false};
+  evolve::Progress progress;
+  progress.generation = [&](const evolve::GenerationRecord& r, double, double) {
+    if (stop_after >= 0 && r.generation >= stop_after) stop = true;
+  };
+  return evolve::run_experiment(cfg, 5, dir.string(), *ev, resume, progress, &stop);
+}
+
+// A run directory stopped after run generation `stop_after` (1: in lpd, 3: in fil), and one run
+// to the end (whose checkpoint a resume only checks).
+fs::path stopped_run(const fs::path& root, long long stop_after) {
+  const fs::path dir = root / ("stopped_" + std::to_string(stop_after));
+  if (!fs::exists(root / "run.yaml")) std::ofstream(root / "run.yaml") << kRunConfig;
+  EXPECT_EQ(run_dir(dir, (root / "run.yaml").string(), false, stop_after), stop_after < 0);
+  return dir;
+}
+
+// checkpoint.yaml of `dir` mutated; most mutations get a recomputed checksum.
+std::string mutated_checkpoint(const std::string& original, std::mt19937_64& rng, std::string& what) {
+  const auto pos = original.rfind("checksum: ");
+  const std::string body = original.substr(0, pos);
+  switch (std::uniform_int_distribution<int>(0, 7)(rng)) {
+    case 0:  // anywhere, the checksum line included
+      return mutate(original, rng, what);
+    case 1: {  // the body, under the old checksum
+      std::string text = mutate(body, rng, what);
+      what += " (old checksum)";
+      return text + original.substr(pos);
+    }
+    case 2:
+    case 3: {  // a top-level value (stage, generations, counts, lists), re-summed
+      auto lines = split_lines(body);
+      std::vector<std::size_t> top;
+      for (std::size_t k = 0; k < lines.size(); ++k)
+        if (!lines[k].empty() && lines[k][0] != ' ' && lines[k].find(": ") != std::string::npos)
+          top.push_back(k);
+      std::string& l = lines[top[std::uniform_int_distribution<std::size_t>(0, top.size() - 1)(rng)]];
+      static const std::vector<std::string> small = {"-1", "0", "1", "2", "3", "4", "5", "6", "7", "100"};
+      const auto& pool = std::uniform_int_distribution<int>(0, 1)(rng) ? small : kValues;
+      const std::string& v = pool[std::uniform_int_distribution<std::size_t>(0, pool.size() - 1)(rng)];
+      what = "'" + l + "' -> value '" + v + "' (checksum recomputed)";
+      l = l.substr(0, l.find(": ") + 2) + v;
+      const std::string text = join_lines(lines);
+      return text + "checksum: " + hex(fnv1a(text)) + "\n";
+    }
+    default: {  // the body, re-summed: what the semantic checks must catch
+      std::string text = mutate(body, rng, what);
+      if (std::uniform_int_distribution<int>(0, 2)(rng) == 0) {
+        std::string then;
+        text = mutate(text, rng, then);
+        what += ", then " + then;
+      }
+      what += " (checksum recomputed)";
+      return text + "checksum: " + hex(fnv1a(text)) + "\n";
+    }
+  }
+}
+
+TEST(LoadersProperty, EveryMutationOfACheckpointResumesOrIsAnInputError) {
+  const test_util::TempDir root("lrwalk_loaders", "checkpoint");
+  std::mt19937_64 rng(7);
+  int resumed = 0, refused = 0, by_checksum = 0;
+  for (const long long stop_after : {1LL, 3LL, -1LL}) {
+    const fs::path stopped = stopped_run(root.path(), stop_after);
+    const std::string original = read_all(stopped / "checkpoint.yaml");
+    const fs::path dir = root.path() / "resumed";
+    for (int m = 0; m < 100; ++m) {
+      fs::remove_all(dir);
+      fs::copy(stopped, dir, fs::copy_options::recursive);
+      std::string what;
+      const std::string text = mutated_checkpoint(original, rng, what);
+      std::ofstream(dir / "checkpoint.yaml", std::ios::binary | std::ios::trunc) << text;
+      try {
+        EXPECT_TRUE(run_dir(dir, (dir / "config.yaml").string(), true)) << what;
+        ++resumed;
+      } catch (const InputError& e) {
+        ++refused;
+        const std::string msg = e.what();
+        if (msg.empty()) ADD_FAILURE() << what << ": empty message";
+        if (msg.find("checksum") != std::string::npos) ++by_checksum;
+        if (std::getenv("LRWALK_PROPERTY_VERBOSE")) std::cerr << what << " -> " << msg << "\n";
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "stopped after " << stop_after << " (" << what << "): not an InputError but "
+                      << typeid(e).name() << ": " << e.what() << "\n--- checkpoint:\n" << text;
+      }
+    }
+  }
+  // both outcomes occur, and most refusals are not the checksum's
+  EXPECT_GT(resumed, 10);
+  EXPECT_GT(refused, 100);
+  EXPECT_LT(by_checksum, refused / 2);
+}
+
+// Through the binary: `evolve --resume` on a mutated, re-summed checkpoint exits 0 or 2.
+TEST(LoadersProperty, TheBinaryResumesAMutatedCheckpointOrExitsTwo) {
+  const test_util::TempDir root("lrwalk_loaders", "checkpoint_binary");
+  const fs::path stopped = stopped_run(root.path(), 3);
+  const std::string original = read_all(stopped / "checkpoint.yaml");
+  const fs::path dir = root.path() / "resumed";
+  std::mt19937_64 rng(11);
+  for (int m = 0; m < 12; ++m) {
+    fs::remove_all(dir);
+    fs::copy(stopped, dir, fs::copy_options::recursive);
+    std::string what;
+    const std::string text = mutated_checkpoint(original, rng, what);
+    std::ofstream(dir / "checkpoint.yaml", std::ios::binary | std::ios::trunc) << text;
+    const std::string log = (root.path() / "log.txt").string();
+    const int status = std::system(("timeout 10 " + std::string(LRWALK_BINARY) + " evolve --resume " +
+                                    dir.string() + " > " + log + " 2>&1").c_str());
+    const std::string printed = read_all(log);
+    ASSERT_TRUE(WIFEXITED(status)) << what;
+    const int rc = WEXITSTATUS(status);
+    EXPECT_TRUE(rc == 0 || rc == 2) << what << ": exit " << rc << "\n" << printed;
+    if (rc == 2) {
+      EXPECT_NE(printed.find("error"), std::string::npos) << printed;
     }
   }
 }

@@ -258,6 +258,18 @@ double checked_number(const YAML::Node& n, const std::string& file, const std::s
   return x;
 }
 
+// An integer (or bool) `key` of a checkpoint, else a located InputError naming it.
+template <class T>
+T checked_field(const YAML::Node& n, const std::string& file, const std::string& key,
+                const std::string& expected) {
+  const YAML::Node v = n[key];
+  T x{};
+  if (!v.IsDefined()) throw InputError(file, 0, key, expected, "no key '" + key + "'");
+  if (!v.IsScalar() || !YAML::convert<T>::decode(v, x))
+    throw InputError(file, detail::node_line(v), key, expected, detail::node_text(v));
+  return x;
+}
+
 // The checkpoint belongs to the config when it was written for the same resolved config, or —
 // after an upgrade that added keys with defaults — for the same config.yaml file, unedited, which
 // the caller has checked still resolves to the config it runs (file_matches_config).
@@ -284,16 +296,21 @@ RunState parse_checkpoint(const std::string& path, const std::string& config_has
     if (!same_config && !same_file)
       throw InputError(path + ": checkpoint was written for a different config (config.yaml "
                               "changed); refusing to resume");
-    s.stage = n["stage"].as<int>();
-    s.stage_generation = n["stage_generation"].as<int>();
-    s.generation = n["generation"].as<long long>();
-    s.evaluations = n["evaluations"].as<long long>();
-    s.generation_rows = n["generation_rows"].as<long long>();
-    s.stage_started = n["stage_started"].as<bool>();
+    s.stage = checked_field<int>(n, path, "stage", "an integer");
+    s.stage_generation = checked_field<int>(n, path, "stage_generation", "an integer");
+    s.generation = checked_field<long long>(n, path, "generation", "an integer");
+    s.evaluations = checked_field<long long>(n, path, "evaluations", "an integer");
+    s.generation_rows = checked_field<long long>(n, path, "generation_rows", "an integer");
+    s.stage_started = checked_field<bool>(n, path, "stage_started", "true or false");
     for (const auto& x : n["elite_fitness"]) s.elite_fitness.push_back(checked_number(x, path, "elite_fitness"));
     for (const auto& x : n["previous_elite_fitness"])
       s.previous_elite_fitness.push_back(checked_number(x, path, "previous_elite_fitness"));
-    for (const auto& x : n["elite_generation"]) s.elite_generation.push_back(x.as<long long>());
+    for (const auto& x : n["elite_generation"]) {
+      long long g = 0;
+      if (!x.IsScalar() || !YAML::convert<long long>::decode(x, g))
+        throw InputError(path, detail::node_line(x), "elite_generation", "integers", detail::node_text(x));
+      s.elite_generation.push_back(g);
+    }
     for (const auto& x : n["elites"]) s.elites.push_back(walker::parse_genotype(x.as<std::string>(), path));
     for (const auto& x : n["population"])
       s.population.push_back(walker::parse_genotype(x.as<std::string>(), path));
