@@ -35,6 +35,7 @@ __all__ = [
     "InputError",
     "OUTCOME_DTYPE",
     "END_REASONS",
+    "FALL_CAUSES",
     "FALL_REASONS",
     "evaluate",
     "evaluate_keys",
@@ -47,6 +48,10 @@ END_REASONS: tuple[str, ...] = tuple(_core.end_reason_names())
 FALL_REASONS: frozenset[str] = frozenset(
     {"flight", "hip_low", "torso_angle", "body_contact", "diverged", "torso_roll"}
 )
+#: The names of ``fall_cause`` values, in the C++ enum's order (trial::FallCause): how a 3D trial
+#: fell (docs/MODEL3D.md "Fall causes"); a 2D fall is ``unclassified``, a trial that did not fall
+#: ``none``.
+FALL_CAUSES: tuple[str, ...] = tuple(_core.fall_cause_names())
 
 #: One trial's outcome (the columns of ``lrwalk eval``'s trials CSV, and two more). Metrics that
 #: are undefined for a trial are NaN (C_mt when the hip did not move forward, step length with
@@ -65,6 +70,10 @@ OUTCOME_DTYPE = np.dtype(
         ("sim_time_s", np.float64),  # simulated time at the end, s
         ("distance_m", np.float64),  # hip x at the end minus at the start, m
         ("positive_work_J", np.float64),  # positive work of the actuators, J
+        ("fall_cause", "U14"),  # one of FALL_CAUSES
+        ("stance_phases", np.int32),  # 3D: stance phases begun (0 in 2D)
+        ("stance_breaks", np.int32),  # 3D: stance phases whose foot lost all contact briefly
+        ("swing_scuffs", np.int32),  # 3D: swing-foot scuffs of the ground
     ]
 )
 
@@ -94,10 +103,10 @@ def _genotypes(genotypes: Genotype | Sequence[Genotype]) -> list[Genotype]:
 
 def _outcomes(columns: dict[str, np.ndarray], shape: tuple[int, ...]) -> np.ndarray:
     out = np.empty(int(np.prod(shape)), dtype=OUTCOME_DTYPE)
-    names = np.asarray(END_REASONS)
+    names = {"end_reason": np.asarray(END_REASONS), "fall_cause": np.asarray(FALL_CAUSES)}
     for name in OUTCOME_DTYPE.names or ():
         values = columns[name]
-        out[name] = names[values] if name == "end_reason" else values
+        out[name] = names[name][values] if name in names else values
     return out.reshape(shape)
 
 

@@ -50,8 +50,8 @@ nb::dict outcome_columns(const std::vector<TrialOutcome>& outcomes) {
   const std::size_t n = outcomes.size();
   std::vector<double> fitness, cmt, speed, step, ds, cost, time, distance, work;
   std::vector<bool> fell_flags;
-  std::vector<std::int8_t> reason;
-  std::vector<std::int32_t> strikes;
+  std::vector<std::int8_t> reason, cause;
+  std::vector<std::int32_t> strikes, stance_phases, stance_breaks, swing_scuffs;
   for (const TrialOutcome& o : outcomes) {
     fitness.push_back(o.fitness_m);
     fell_flags.push_back(o.fell);
@@ -65,6 +65,10 @@ nb::dict outcome_columns(const std::vector<TrialOutcome>& outcomes) {
     time.push_back(o.sim_time_s);
     distance.push_back(o.distance_m);
     work.push_back(o.positive_work_J);
+    cause.push_back(static_cast<std::int8_t>(o.fall_cause));
+    stance_phases.push_back(o.stance_phases);
+    stance_breaks.push_back(o.stance_breaks);
+    swing_scuffs.push_back(o.swing_scuffs);
   }
   std::vector<std::uint8_t> fell(fell_flags.begin(), fell_flags.end());
   nb::dict d;
@@ -80,6 +84,10 @@ nb::dict outcome_columns(const std::vector<TrialOutcome>& outcomes) {
   d["sim_time_s"] = to_numpy(std::move(time), {n});
   d["distance_m"] = to_numpy(std::move(distance), {n});
   d["positive_work_J"] = to_numpy(std::move(work), {n});
+  d["fall_cause"] = to_numpy(std::move(cause), {n});
+  d["stance_phases"] = to_numpy(std::move(stance_phases), {n});
+  d["stance_breaks"] = to_numpy(std::move(stance_breaks), {n});
+  d["swing_scuffs"] = to_numpy(std::move(swing_scuffs), {n});
   return d;
 }
 
@@ -91,6 +99,13 @@ void bind_evaluate(nb::module_& m) {
           return names;
         },
         "The names of the end_reason codes (trial::EndReason order).");
+  m.def("fall_cause_names",
+        [] {
+          std::vector<std::string> names;
+          for (const auto& [cause, name] : enum_names(trial::FallCause{})) names.push_back(name);
+          return names;
+        },
+        "The names of the fall_cause codes (trial::FallCause order).");
 
   m.def("evaluate",
         [](const std::vector<Genotype>& genotypes,

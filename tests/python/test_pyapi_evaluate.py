@@ -29,6 +29,11 @@ def check_same_as_cli(cli, res):
     assert res["fell"].tolist() == [x == "1" for x in cli["fell"]]
     assert res["end_reason"].tolist() == cli["end_reason"]
     assert res["heel_strikes"].tolist() == [int(x) for x in cli["heel_strikes"]]
+    assert res["fall_cause"].tolist() == cli["fall_cause"]
+    for name in ("stance_phases", "stance_breaks", "swing_scuffs"):
+        assert res[name].tolist() == [int(x) for x in cli[name]], name
+    # the cause says whether the trial fell: none exactly when it did not
+    assert [c == "none" for c in res["fall_cause"]] == [not f for f in res["fell"]]
 
 
 def test_2d_is_bit_identical_to_lrwalk_eval(tmp_path, lrwalk_binary):
