@@ -11,7 +11,6 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "cli_checks.hpp"
@@ -67,17 +66,6 @@ evolve::Progress make_progress() {
   return p;
 }
 
-void print_summary(const fs::path& dir) {
-  std::ifstream in(dir / "summary.yaml");
-  if (!in) return;
-  std::printf("\n== %s/summary.yaml\n", dir.c_str());
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("#", 0) != 0) std::printf("%s\n", line.c_str());
-  std::printf("files: %s (config.yaml, generations.csv, best_<stage>.yaml, tournament_<stage>.csv, "
-              "final_<stage>.csv, summary.yaml)\n",
-              dir.c_str());
-}
-
 // ---- MPI: what every rank of a session builds, and what rank 0 tells the user on a fault --------
 
 // --simd changes how the runner runs its trials, never their results, so neither the fingerprint
@@ -91,29 +79,12 @@ parallel::mpi::SessionSetup mpi_session(const char* command, const evolve::Exper
           threads >= 0 ? threads : cfg.threads};
 }
 
-// "the last checkpoint is ...; resume with ..." from the run directory's checkpoint.yaml
-std::string checkpoint_hint(const fs::path& dir, const evolve::ExperimentConfig& cfg) {
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile((dir / "checkpoint.yaml").string());
-  } catch (const YAML::Exception&) {
-  }
-  if (!n.IsMap() || !n["generation"] || !n["stage"] || !n["stage_generation"])
-    return "no checkpoint was written in " + dir.string() + " yet; start the run again";
-  const auto k = n["stage"].as<std::size_t>(0);
-  const std::string stage = k < cfg.stages.size() ? "'" + cfg.stages[k].name + "'" : "(all done)";
-  return "nothing checkpointed is lost: the last checkpoint, " + (dir / "checkpoint.yaml").string() +
-         ", is at run generation " + n["generation"].as<std::string>() + " (stage " + stage +
-         ", stage generation " + n["stage_generation"].as<std::string>() +
-         "); continue with `lrwalk evolve --resume " + dir.string() + "` (any -np)";
-}
-
 parallel::mpi::SessionInfo mpi_info(const evolve::ExperimentConfig& cfg, const fs::path& dir) {
   parallel::mpi::SessionInfo info;
   info.descriptor = dir.string();
   info.useful_tasks = cfg.stages.at(0).strategy.population;
   info.useful_what = "trials per generation (the population)";
-  info.fault_hint = [dir, cfg] { return checkpoint_hint(dir, cfg); };
+  info.fault_hint = [dir, cfg] { return evolve::RunDirectory(dir).checkpoint_hint(cfg); };
   info.message = [](const std::string& m) { std::fprintf(stderr, "lrwalk: %s\n", m.c_str()); };
   return info;
 }
@@ -125,7 +96,7 @@ int serve_evolve(const EvolveArgs& a) {
       [&a](const std::string& run_dir) {
         const auto cfg = a.resume.empty()
                              ? evolve::load_experiment_config(a.config, a.overrides)
-                             : evolve::load_experiment_config((fs::path(run_dir) / "config.yaml").string());
+                             : evolve::RunDirectory(run_dir).load_config();
         return mpi_session("evolve", cfg, a.threads, a.simd);
       },
       a.mpi);
@@ -142,7 +113,7 @@ int run_dir_experiment(const evolve::ExperimentConfig& cfg, std::uint64_t seed, 
   const bool done = evolve::run_experiment(cfg, seed, dir.string(), *ev, resume, make_progress(),
                                            &g_stop);
   if (!done) return 130;
-  print_summary(dir);
+  std::fputs(evolve::RunDirectory(dir).summary_for_user().c_str(), stdout);
   return 0;
 }
 
@@ -191,38 +162,10 @@ int run_evolve(const EvolveArgs& a) {
                                                                : "--force"));
     const int threads = resume_threads(a);
     // a run directory, or an experiment directory holding seed_* run directories
-    std::vector<fs::path> dirs;
-    if (fs::exists(fs::path(a.resume) / "checkpoint.yaml")) dirs.push_back(a.resume);
-    else if (fs::is_directory(a.resume))
-      for (const auto& e : fs::directory_iterator(a.resume))
-        if (fs::exists(e.path() / "checkpoint.yaml")) dirs.push_back(e.path());
-    if (dirs.empty() && fs::exists(fs::path(a.resume) / "config.yaml"))
-      // the first checkpoint is written once the first population exists: nothing is lost
-      throw InputError(a.resume + ": the run was stopped before its first checkpoint, so there "
-                       "is nothing to resume; start it again with `lrwalk evolve CONFIG --out " +
-                       a.resume + " --force` (its config is " +
-                       (fs::path(a.resume) / "config.yaml").string() + ")");
-    if (dirs.empty())
-      throw InputError(a.resume + ": no checkpoint.yaml to resume from (not a run directory of "
-                       "lrwalk evolve, nor a directory of such runs)");
-    std::sort(dirs.begin(), dirs.end());
-    for (const auto& d : dirs) {
-      const auto cfg = evolve::load_experiment_config((d / "config.yaml").string());
-      std::ifstream in(d / "config.yaml");
-      std::string first;
-      std::getline(in, first);  // "# resolved config ...; run seed N"
-      const auto pos = first.rfind("run seed ");
-      std::uint64_t seed = 0;
-      const char* end = first.data() + first.size();
-      const auto r = pos == std::string::npos
-                         ? std::from_chars_result{end, std::errc::invalid_argument}
-                         : std::from_chars(first.data() + pos + 9, end, seed);
-      if (r.ec != std::errc() || r.ptr != end)
-        throw InputError((d / "config.yaml").string(), 1, "",
-                         "a first line '# resolved config ...; run seed N' (written by lrwalk "
-                         "evolve)",
-                         "'" + first + "'");
-      const int rc = run_dir_experiment(cfg, seed, d, threads, a.simd, true, a.mpi);
+    for (const auto& d : evolve::RunDirectory::find_runs(a.resume)) {
+      const auto cfg = d.load_config();
+      const std::uint64_t seed = d.run_seed();
+      const int rc = run_dir_experiment(cfg, seed, d.path(), threads, a.simd, true, a.mpi);
       if (rc) return rc;
     }
     return 0;
@@ -235,19 +178,12 @@ int run_evolve(const EvolveArgs& a) {
   const auto seeds = run_seeds(cfg);
   for (std::uint64_t seed : seeds) {
     const fs::path dir = seeds.size() == 1 ? out : out / ("seed_" + std::to_string(seed));
-    if (fs::exists(dir / "checkpoint.yaml") && !a.force)
+    const evolve::RunDirectory run(dir);
+    if (run.has_checkpoint() && !a.force)
       throw InputError(dir.string() + ": a run is already there; continue it with `lrwalk evolve "
                        "--resume " + dir.string() + "` or start over with --force");
-    if (a.force && fs::exists(dir))
-      // start over: remove what an earlier run left (only lrwalk's own files)
-      for (const auto& e : fs::directory_iterator(dir)) {
-        const std::string n = e.path().filename().string();
-        const bool ours = n == "config.yaml" || n == "generations.csv" || n == "pruning.csv" ||
-                          n == "summary.yaml" || n.rfind("checkpoint.yaml", 0) == 0 ||
-                          n.rfind("best_", 0) == 0 || n.rfind("tournament_", 0) == 0 ||
-                          n.rfind("final_", 0) == 0 || n.rfind("elites_", 0) == 0;
-        if (ours && e.is_regular_file()) fs::remove(e.path());
-      }
+    // start over: remove what an earlier run left (only lrwalk's own files)
+    if (a.force) run.remove_run_files();
     const int rc = run_dir_experiment(cfg, seed, dir, a.threads, a.simd, false, a.mpi);
     if (rc) return rc;
   }
@@ -271,11 +207,11 @@ int run_tournament(const TournamentArgs& a) {
     return parallel::mpi::serve(
         [&](const std::string&) {
           return mpi_session("tournament",
-                             evolve::load_experiment_config((dir / "config.yaml").string()),
+                             evolve::RunDirectory(dir).load_config(),
                              a.threads, a.simd);
         },
         a.mpi);
-  const auto cfg = evolve::load_experiment_config((dir / "config.yaml").string());
+  const auto cfg = evolve::RunDirectory(dir).load_config();
   const std::string stage = a.stage.empty() ? cfg.stages.back().name : a.stage;
   parallel::mpi::SessionInfo info;
   info.descriptor = a.run_dir;

@@ -1101,19 +1101,28 @@ TEST(EvolveRun, CheckpointOfADifferentConfigIsRefused) {
   expect_same_outputs(reference_run(), dir);
 }
 
-// A run stopped in the fil stage (lpd done: best_lpd.yaml, final_lpd.csv), to be resumed.
-fs::path stopped_in_fil(const std::string& name) {
-  static const fs::path stopped = [] {
-    const fs::path d = fresh_dir("stopped_in_fil");
+// A copy, named `name`, of a run stopped after generation `stage_generation` of `stage` (each
+// made once).
+fs::path stopped_run(const std::string& stage, int stage_generation, const std::string& name) {
+  static std::map<std::string, fs::path> made;
+  const std::string key = stage + "_" + std::to_string(stage_generation);
+  if (!made.count(key)) {
+    const fs::path d = fresh_dir("stopped_in_" + key);
     RunHooks hooks;
-    hooks.stop_when = [](const GenerationRecord& r) { return r.stage == "fil" && r.stage_generation == 1; };
+    hooks.stop_when = [&](const GenerationRecord& r) {
+      return r.stage == stage && r.stage_generation == stage_generation;
+    };
     EXPECT_FALSE(run(tiny_config(), d, false, 1, hooks));
-    return d;
-  }();
+    made[key] = d;
+  }
   const fs::path dir = fresh_dir(name);
-  fs::copy(stopped, dir);
+  fs::copy(made[key], dir);
   return dir;
 }
+// A run stopped in the fil stage (lpd done: best_lpd.yaml, final_lpd.csv), to be resumed.
+fs::path stopped_in_fil(const std::string& name) { return stopped_run("fil", 1, name); }
+// A run stopped in the pruning stage after two of its generations (pruning.csv has two rows).
+fs::path stopped_in_prune(const std::string& name) { return stopped_run("prune", 1, name); }
 
 // The checkpoint with `edit` applied to its YAML and the checksum made right again (what the
 // checksum cannot catch: an edited or foreign checkpoint).
@@ -1205,6 +1214,150 @@ TEST(EvolveRun, ResumeChecksTheRunDirectoryFilesAndRemovesStaleTemporaries) {
   EXPECT_TRUE(run(cfg, dir, true, 1));
   EXPECT_FALSE(fs::exists(stale));
   expect_same_outputs(reference_run(), dir);
+}
+
+void write_lines(const fs::path& p, const std::vector<std::string>& ls) {
+  std::ofstream out(p, std::ios::trunc);
+  for (const auto& x : ls) out << x << "\n";
+}
+// Replaces field `col` of data row `row` (0-based, after the header) of a CSV file.
+void edit_csv_field(const fs::path& p, std::size_t row, std::size_t col, const std::string& value) {
+  auto ls = lines(p);
+  auto c = fields(ls.at(row + 1));
+  c.at(col) = value;
+  std::string l;
+  for (std::size_t k = 0; k < c.size(); ++k) l += (k ? "," : "") + c[k];
+  ls[row + 1] = l;
+  write_lines(p, ls);
+}
+
+TEST(EvolveRun, ResumeChecksEveryRowAndFieldOfTheCsvFilesItReadsBack) {
+  const ExperimentConfig cfg = tiny_config();
+  struct Case {
+    const char* what;
+    const char* file;
+    const char* where;  // in the message: file:line and the column
+    std::function<void(const fs::path&)> edit;
+  };
+  const std::vector<Case> cases = {
+      {"pruning.csv without its header", "pruning.csv", "pruning.csv:1",
+       [](const fs::path& d) {
+         auto ls = lines(d / "pruning.csv");
+         ls.erase(ls.begin());
+         write_lines(d / "pruning.csv", ls);
+       }},
+      {"pruning.csv cut short", "pruning.csv", "rows",
+       [](const fs::path& d) {
+         auto ls = lines(d / "pruning.csv");
+         ls.pop_back();
+         write_lines(d / "pruning.csv", ls);
+       }},
+      {"a pruning row of another generation", "pruning.csv", "pruning.csv:3: key 'generation'",
+       [](const fs::path& d) { edit_csv_field(d / "pruning.csv", 1, 0, "99"); }},
+      {"a pruning row disagreeing with generations.csv", "pruning.csv",
+       "pruning.csv:2: key 'elite_connections'",
+       [](const fs::path& d) { edit_csv_field(d / "pruning.csv", 0, 2, "7"); }},
+      {"a bad elite mask", "pruning.csv", "pruning.csv:3: key 'elite_mask'",
+       [](const fs::path& d) { edit_csv_field(d / "pruning.csv", 1, 5, "10x1"); }},
+      {"a stage that is not the config's", "generations.csv", "generations.csv:3: key 'stage'",
+       [](const fs::path& d) { edit_csv_field(d / "generations.csv", 1, 1, "walk"); }},
+      {"a fitness that is no number", "generations.csv", "generations.csv:4: key 'mean_fitness'",
+       [](const fs::path& d) { edit_csv_field(d / "generations.csv", 2, 4, "1.5.2"); }},
+      {"generations out of order", "generations.csv", "generations.csv:5: key 'generation'",
+       [](const fs::path& d) { edit_csv_field(d / "generations.csv", 3, 0, "1"); }},
+      {"an unknown end reason", "final_lpd.csv", "final_lpd.csv:4: key 'end_reason'",
+       [](const fs::path& d) { edit_csv_field(d / "final_lpd.csv", 2, 4, "tired"); }},
+      {"a final trial of another seed", "final_lpd.csv", "final_lpd.csv:2: key 'seed'",
+       [](const fs::path& d) { edit_csv_field(d / "final_lpd.csv", 0, 1, "4"); }},
+      {"a final row too many", "final_lpd.csv", "rows",
+       [](const fs::path& d) {
+         const auto ls = lines(d / "final_lpd.csv");
+         std::ofstream(d / "final_lpd.csv", std::ios::app) << ls.back() << "\n";
+       }},
+  };
+  for (const auto& c : cases) {
+    const fs::path dir = stopped_in_prune("csv_fields");
+    c.edit(dir);
+    const std::string gens = read(dir / "generations.csv"), prune = read(dir / "pruning.csv");
+    const std::string msg = input_error_of([&] { run(cfg, dir, true, 1); });
+    EXPECT_NE(msg.find(c.file), std::string::npos) << c.what << ": " << msg;
+    EXPECT_NE(msg.find(c.where), std::string::npos) << c.what << ": " << msg;
+    EXPECT_NE(msg.find("refusing to resume"), std::string::npos) << c.what << ": " << msg;
+    EXPECT_EQ(read(dir / "generations.csv"), gens) << c.what << ": nothing changed";
+    EXPECT_EQ(read(dir / "pruning.csv"), prune) << c.what << ": nothing changed";
+  }
+  // unedited, with the rows of a generation after the checkpoint, it resumes as if uninterrupted
+  const fs::path dir = stopped_in_prune("csv_ok");
+  std::ofstream(dir / "pruning.csv", std::ios::app) << "99,half a ro";
+  EXPECT_TRUE(run(cfg, dir, true, 1));
+  expect_same_outputs(reference_run(), dir);
+}
+
+TEST(EvolveRun, TheRunSeedIsCheckpointDataAndCheckpointsWithoutItStillResume) {
+  const ExperimentConfig cfg = tiny_config();
+  const fs::path dir = stopped_in_fil("seed_in_checkpoint");
+  EXPECT_EQ(YAML::LoadFile((dir / "checkpoint.yaml").string())["run_seed"].as<std::uint64_t>(), kSeed);
+  EXPECT_EQ(RunDirectory(dir).run_seed(), kSeed);
+  // a checkpoint of an earlier build has no run_seed: config.yaml's first line names it
+  const fs::path old = stopped_in_fil("seed_in_config");
+  edit_checkpoint(old, [](YAML::Node& n) { n.remove("run_seed"); });
+  EXPECT_EQ(RunDirectory(old).run_seed(), kSeed);
+  EXPECT_TRUE(run(cfg, old, true, 1));
+  expect_same_outputs(reference_run(), old);
+  // a checkpoint and a config.yaml that disagree, or a run resumed with another seed, are refused
+  const fs::path other = stopped_in_fil("seed_other");
+  edit_checkpoint(other, [](YAML::Node& n) { n["run_seed"] = 99; });
+  std::string msg = input_error_of([&] { (void)RunDirectory(other).run_seed(); });
+  EXPECT_NE(msg.find("config.yaml:1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("(99)"), std::string::npos) << msg;
+  msg = input_error_of([&] { run(cfg, other, true, 1); });
+  EXPECT_NE(msg.find("checkpoint.yaml: key 'run_seed'"), std::string::npos) << msg;
+  // without either, nothing names the seed
+  const fs::path none = stopped_in_fil("seed_none");
+  edit_checkpoint(none, [](YAML::Node& n) { n.remove("run_seed"); });
+  auto ls = lines(none / "config.yaml");
+  ls[0] = "# resolved config";
+  write_lines(none / "config.yaml", ls);
+  msg = input_error_of([&] { (void)RunDirectory(none).run_seed(); });
+  EXPECT_NE(msg.find("config.yaml:1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("run seed N"), std::string::npos) << msg;
+}
+
+// The lead's committed run directories (docs/results/) were written by earlier builds: a copy of
+// each reads back, checks and cuts back to its checkpoint without a byte changed (its rows up to
+// the checkpoint are all there is).
+TEST(EvolveRun, TheCommittedRunDirectoriesReadBackUnchanged) {
+  int checked = 0;
+  for (const auto& [run_name, run_seed] : {std::pair{"paper2d/seed1", 1}, std::pair{"paper2d/seed2", 2},
+                                           std::pair{"paper2d/seed3", 3}, std::pair{"fil_both/seed2", 2}}) {
+    const fs::path src = fs::path(LRWALK_SOURCE_DIR) / "docs/results" / run_name;
+    if (!fs::exists(src / "checkpoint.yaml")) continue;
+    const fs::path dir = fresh_dir("committed_" + std::to_string(checked));
+    fs::copy(src, dir);
+    const RunDirectory d(dir);
+    const ExperimentConfig cfg = d.load_config();
+    const std::uint64_t seed = d.run_seed();
+    EXPECT_EQ(seed, static_cast<std::uint64_t>(run_seed)) << run_name;
+    const auto [s, hashes] = d.read_checkpoint(cfg, write_config(cfg), seed);
+    EXPECT_FALSE(s.run_seed.has_value()) << "written before the seed was checkpoint data";
+    // cut back to the checkpoint: the rows it counts stay byte for byte
+    auto gens = lines(dir / "generations.csv");
+    gens.resize(static_cast<std::size_t>(s.generation_rows) + 1);
+    d.cut_back_to(s, cfg);
+    EXPECT_EQ(lines(dir / "generations.csv"), gens) << run_name;
+    EXPECT_EQ(read(dir / "pruning.csv"), read(src / "pruning.csv")) << run_name;
+    for (int k = 0; k < s.stage; ++k) {
+      const StageConfig& st = cfg.stages[static_cast<std::size_t>(k)];
+      const auto finals = d.read_final(st.name, st.tournament.final_terrains, seed);
+      ASSERT_EQ(static_cast<int>(finals.size()), st.tournament.final_terrains);
+      // read back, they give the summary's figures
+      const YAML::Node sum = YAML::LoadFile((dir / "summary.yaml").string())["stages"][st.name];
+      EXPECT_EQ(format_double(trial::summarise(finals).fitness_m.mean),
+                sum["fitness_m"]["mean"].as<std::string>()) << run_name;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 0) << "no committed run directory under docs/results";
 }
 
 // The distinct elites of the last stage, from the final checkpoint, by generation.

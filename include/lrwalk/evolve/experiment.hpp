@@ -1,194 +1,21 @@
-// An evolution experiment: the paper's staged pipeline LPD -> FIL -> prune -> post-prune (and
-// RSIL runs on a reduced mask), tournaments, checkpoint and resume. One config chains the stages
-// (configs/paper2d/, configs/quickstart.yaml); docs/CONFIG.md lists every key.
+// An evolution experiment: the run loop of the paper's staged pipeline LPD -> FIL -> prune ->
+// post-prune (and RSIL runs on a reduced mask), with tournaments, checkpoint and resume. One
+// config chains the stages (evolve/experiment_config.hpp; configs/paper2d/,
+// configs/quickstart.yaml); the run directory's files are evolve/run_directory.hpp's, the
+// checkpoint evolve/checkpoint.hpp's, the tournament evolve/tournament.hpp's.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <string>
-#include <vector>
 
-#include "lrwalk/evolve/population.hpp"
-#include "lrwalk/evolve/strategy.hpp"
+#include "lrwalk/evolve/experiment_config.hpp"
+#include "lrwalk/evolve/run_directory.hpp"
+#include "lrwalk/evolve/tournament.hpp"
 #include "lrwalk/parallel/evaluator.hpp"
-#include "lrwalk/trial/trial.hpp"
-#include "lrwalk/trial3d/trial3d.hpp"
 
 namespace lrwalk::evolve {
-
-/// Where a stage's first population comes from.
-enum class StageInit {
-  pd,         ///< the paper's PD-initialised LPD population (Section 2.7.3)
-  bootstrap,  ///< centred on the previous stage's tournament winner (Section 2.7.4)
-  carry,      ///< the previous stage's last population goes on (pruning, post-pruning)
-};
-constexpr auto enum_names(StageInit) {
-  return std::array{std::pair{StageInit::pd, "pd"}, std::pair{StageInit::bootstrap, "bootstrap"},
-                    std::pair{StageInit::carry, "carry"}};
-}
-
-/// Pruning (Section 2.7.5), active when a stage has `prune` set.
-struct PruneConfig {
-  int every = 10;            ///< prune each member but the elite every n-th generation
-  int recent = 10;           ///< median of the most recent elites ...
-  int reference = 50;        ///< ... against the median elite of the last n generations before
-  double stop_ratio = 0.9;   ///< stop when recent < stop_ratio * reference
-  template <class V>
-  void visit(V& v) {
-    v("every", every, between(1, 1e6));
-    v("recent", recent, between(1, 1e6));
-    v("reference", reference, between(1, 1e6));
-    v("stop_ratio", stop_ratio, between(0, 1));
-  }
-};
-
-/// Picking a stage's winner (end of Section 2.7.3): the elites of the last `elites` generations
-/// on `terrains` new terrains, best mean fitness wins; the winner is then measured on
-/// `final_terrains` new terrains (0: skip).
-struct TournamentConfig {
-  int elites = 50;
-  int terrains = 20;
-  int final_terrains = 1000;
-  /// Terrain preset of the tournament and the final test; empty: the stage's evolution terrain
-  /// (at the roughness of its last generation). The 3D tournament of Section 3.5.2 uses
-  /// tournament_3d.
-  std::string terrain;
-  template <class V>
-  void visit(V& v) {
-    v("elites", elites, between(1, 1e6));
-    v("terrains", terrains, between(1, 1e7));
-    v("final_terrains", final_terrains, between(0, 1e7));
-    v("terrain", terrain);
-  }
-};
-
-/// A roughness curriculum (Section 3.5.2): the terrain heights of generation g of a stage of G
-/// generations are multiplied by from + (to - from) g / (G - 1).
-struct RoughnessRamp {
-  double from = 1.0;  ///< multiplier at the stage's first generation, >= 0
-  double to = 1.0;    ///< multiplier at its last generation, >= 0
-  template <class V>
-  void visit(V& v) {
-    v("from", from, between(0, 100));
-    v("to", to, between(0, 100));
-  }
-};
-
-/// One stage of the pipeline.
-struct StageConfig {
-  std::string name = "lpd";
-  std::string mask = "lpd";          ///< lpd | fil | a mask file (configs/masks/); for carry: kept
-  StageInit init = StageInit::pd;
-  double bootstrap_sigma = 0.05;     ///< N(0, sigma) on every weight of a bootstrapped population
-  /// Genotype file a bootstrapped population is centred on instead of the previous stage's
-  /// winner (e.g. an LPD winner of another run, for RSIL runs "biasing the LPD weights").
-  std::string bootstrap_from;
-  /// Learning rates of a bootstrapped population: absent, every member keeps the centre's
-  /// (self-adapted) alpha; a value, every alpha_n starts at it (e.g. 1, "biased around unity").
-  std::optional<double> bootstrap_learning_rate;
-  int generations = 500;             ///< length (for pruning stages: the maximum)
-  double torque_budget_Nms = 3000;   ///< C_tau of every evaluation (3000 LPD, 1000 others)
-  /// Positive-work budget of every evaluation of the stage, J (2D only; not the paper's: a trial
-  /// also ends once its actuators' positive work reaches it, docs/REPRODUCTION.md E8); absent:
-  /// trial.work_budget (0 = off).
-  std::optional<double> work_budget_J;
-  StrategyConfig strategy;
-  std::optional<PruneConfig> prune;
-  TournamentConfig tournament;
-  /// Terrain preset of this stage's evaluations; empty: the trial's terrain.
-  std::string terrain;
-  std::optional<RoughnessRamp> roughness;  ///< absent: every generation at multiplier 1
-  /// The roughness multiplier of stage generation g (0-based).
-  double roughness_at(int g) const {
-    if (!roughness) return 1.0;
-    if (generations <= 1) return roughness->to;
-    return roughness->from + (roughness->to - roughness->from) * g / (generations - 1);
-  }
-  template <class V>
-  void visit(V& v) {
-    v("name", name);
-    v("mask", mask);
-    v("init", init);
-    v("bootstrap_sigma", bootstrap_sigma, at_least(0));
-    v("bootstrap_from", bootstrap_from);
-    v("bootstrap_learning_rate", bootstrap_learning_rate, above(0));
-    v("generations", generations, between(1, 1e7));
-    v("torque_budget", torque_budget_Nms, above(0, "N m s"));
-    v("work_budget", work_budget_J, at_least(0, "J"));
-    v("strategy", strategy);
-    v("prune", prune);
-    v("tournament", tournament);
-    v("terrain", terrain);
-    v("roughness", roughness);
-  }
-};
-
-/// A whole experiment.
-struct ExperimentConfig {
-  std::uint64_t seed = 1;          ///< run r uses seed + r (or the seeds list)
-  int runs = 1;                    ///< independent runs, each in its own directory
-  std::vector<std::uint64_t> seeds;  ///< explicit seeds (overrides seed and runs)
-  int threads = 0;                 ///< 0: OMP_NUM_THREADS or all cores
-  int checkpoint_every = 1;        ///< generations between checkpoints
-  trial::TrialConfig trial;        ///< the 2D trial (its torque_budget is set per stage)
-  /// The 3D trial: when present the experiment evolves the 3D Flame walker (docs/MODEL3D.md)
-  /// and `trial` is not used.
-  std::optional<trial3d::Trial3dConfig> trial3d;
-  PdPopulationConfig pd_population;
-  std::vector<StageConfig> stages;
-  template <class V>
-  void visit(V& v) {
-    v("seed", seed);
-    v("runs", runs, between(1, 1e6));
-    v("seeds", seeds);
-    v("threads", threads, between(0, 4096));
-    v("checkpoint_every", checkpoint_every, between(1, 1e9));
-    v("trial", trial);
-    v("trial3d", trial3d);
-    v("pd_population", pd_population);
-    v("stages", stages);
-  }
-};
-
-/// The channel layout of the experiment's walker (2D, or 3D with trial3d).
-const control::ChannelLayout& experiment_layout(const ExperimentConfig& config);
-
-/// The terrain presets an experiment walks on, without repeats: the trial's terrain first, then
-/// each stage's evolution and tournament terrains in stage order (EvalTask::terrain indexes it).
-std::vector<std::string> experiment_terrains(const ExperimentConfig& config);
-/// Index in experiment_terrains of a stage's evolution terrain (tournament false) or tournament
-/// terrain (true).
-int stage_terrain_index(const ExperimentConfig& config, int stage, bool tournament);
-
-/// The trial runner of an experiment (the same on every rank of an MPI run).
-std::shared_ptr<const trial::TrialRunner> make_experiment_runner(const ExperimentConfig& config);
-
-/// Loads and validates an experiment config with `--set` overrides. Throws InputError.
-ExperimentConfig load_experiment_config(const std::string& path,
-                                        const std::vector<std::string>& overrides = {});
-
-/// One line of generations.csv.
-struct GenerationRecord {
-  long long generation = 0;  ///< over the whole run
-  std::string stage;
-  int stage_generation = 0;
-  double max_fitness = 0, mean_fitness = 0, sd_fitness = 0;
-  double fall_pct = 0;
-  long long evaluations = 0;  ///< in the run so far
-  double wall_s = 0;          ///< seconds spent on this generation (not part of the results)
-  int elite_connections = 0;  ///< connections of the generation's best
-  double mean_connections = 0;
-};
-
-/// A stage's result.
-struct StageResult {
-  std::string name;
-  control::Genotype winner;
-  double winner_tournament_mean = 0;
-  std::vector<trial::TrialOutcome> final_outcomes;  ///< the winner on final_terrains terrains
-};
 
 /// Progress callbacks (the app prints them).
 struct Progress {
@@ -203,12 +30,5 @@ struct Progress {
 bool run_experiment(const ExperimentConfig& config, std::uint64_t run_seed,
                     const std::string& run_dir, parallel::Evaluator& evaluator, bool resume,
                     const Progress& progress, const std::atomic<bool>* stop = nullptr);
-
-/// Re-runs the tournament of a finished stage of a run directory on new terrains of `seed`: its
-/// candidates (elites_<stage>.yaml) on tournament_terrains terrains, the best mean wins, the
-/// winner on final_terrains more. Writes tournament_/final_/best_<stage>_rerun_seed<S> files.
-StageResult rerun_tournament(const std::string& run_dir, const std::string& stage,
-                             int tournament_terrains, int final_terrains, std::uint64_t seed,
-                             parallel::Evaluator& evaluator);
 
 }  // namespace lrwalk::evolve
