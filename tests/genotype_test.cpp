@@ -165,6 +165,33 @@ TEST(MaskFile, ReadsTable3LayoutAndRoundTrips) {
   std::filesystem::remove(path);
 }
 
+// A genotype evolved on a mask file loads from any working directory: a path to a shipped mask
+// is written as the mask's name, any other file as `custom` (the connections are the keys under
+// `walk`), and writing what was read gives the same bytes (a resumed run writes what one never
+// stopped would).
+TEST(GenotypeFile, MaskFilePathsAreWrittenPortably) {
+  const ConnectionMask rsil = mask_by_name("paper_rsil", L());
+  Genotype g = random_genotype(rsil, OutputMode::torque, 7);
+  g.mask_name = "configs/masks/paper_rsil.yaml";  // as a stage's `mask:` names it
+  const std::string shipped = genotype_to_yaml(g);
+  EXPECT_NE(shipped.find("\nmask: paper_rsil\n"), std::string::npos) << shipped;
+  EXPECT_EQ(genotype_to_yaml(walker::parse_genotype(shipped, "mem")), shipped);
+
+  ConnectionMask own = ConnectionMask::lpd(L());
+  own.set(trial::kStanceAnkle, trial::kPhiB, true);
+  const auto path = std::filesystem::temp_directory_path() / "lrwalk_own_mask.yaml";
+  std::ofstream(path) << mask_to_yaml(own, L(), "test mask");
+  Genotype h = random_genotype(own, OutputMode::torque, 8);
+  h.mask_name = path.string();
+  const std::string custom = genotype_to_yaml(h);
+  std::filesystem::remove(path);  // the file is gone: the genotype must not need it
+  EXPECT_NE(custom.find("\nmask: custom\n"), std::string::npos) << custom;
+  const Genotype back = walker::parse_genotype(custom, "mem");
+  EXPECT_EQ(back.mask, own);
+  EXPECT_EQ(back.w_walk, h.w_walk);
+  EXPECT_EQ(genotype_to_yaml(back), custom);
+}
+
 }  // namespace
 }  // namespace lrwalk::control
 
