@@ -5,6 +5,7 @@ project(lrwalk VERSION 0.1.0 LANGUAGES CXX)
 option(LRWALK_BUILD_TESTS "Build the GoogleTest suite (skipped when GoogleTest is missing)" ON)
 option(LRWALK_BUILD_BENCHMARKS "Build the Google Benchmark suite (skipped when Google Benchmark is missing)" ON)
 option(LRWALK_NATIVE "Compile for this CPU (-march=native); results may then differ across machines" OFF)
+# scripts/test.sh builds the tests so in CI (at -O1, without MPI); a finding aborts the test
 option(LRWALK_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -28,8 +29,11 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                     -ffp-contract=off ${LRWALK_ARCH_FLAGS})
 if(LRWALK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # undefined behaviour stops the program (no recovery), and a double out of range of the integer
+  # it is converted to counts as such
+  set(LRWALK_SANITIZERS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  add_compile_options(${LRWALK_SANITIZERS} -fno-omit-frame-pointer)
+  add_link_options(${LRWALK_SANITIZERS})
 endif()
 
 # ---- dependencies (Debian packages, see scripts/setup.sh) ---------------------------------------
@@ -148,12 +152,27 @@ if(LRWALK_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)
   file(GLOB_RECURSE LRWALK_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
+  # a test binary of some of the suites (the sanitizer build of scripts/test.sh): tests/<name>_test.cpp
+  set(LRWALK_TEST_FILES "" CACHE STRING "Only these test files, by name (config;trial: tests/config_test.cpp, ...); empty: all")
+  if(LRWALK_TEST_FILES)
+    set(LRWALK_TEST_SOURCES "")
+    foreach(name IN LISTS LRWALK_TEST_FILES)
+      if(NOT EXISTS ${PROJECT_SOURCE_DIR}/tests/${name}_test.cpp)
+        message(FATAL_ERROR "LRWALK_TEST_FILES: no tests/${name}_test.cpp")
+      endif()
+      list(APPEND LRWALK_TEST_SOURCES ${PROJECT_SOURCE_DIR}/tests/${name}_test.cpp)
+    endforeach()
+  endif()
   add_executable(lrwalk_tests ${LRWALK_TEST_SOURCES})
   target_link_libraries(lrwalk_tests PRIVATE ${LRWALK_MODULES} OpenMP::OpenMP_CXX GTest::gtest
                                              GTest::gtest_main)
   target_compile_definitions(lrwalk_tests PRIVATE LRWALK_BINARY="$<TARGET_FILE:lrwalk>"
                                                   LRWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(lrwalk_tests lrwalk)
+  # the tests of the command line run the lrwalk binary; `ninja lrwalk_tests` builds it too, unless
+  # LRWALK_SANITIZE (scripts/test.sh builds only the test binary there and leaves those tests out)
+  if(NOT LRWALK_SANITIZE)
+    add_dependencies(lrwalk_tests lrwalk)
+  endif()
   gtest_discover_tests(lrwalk_tests DISCOVERY_TIMEOUT 60)
 
   # The layering is enforced by the build: one probe source includes a control header; it must

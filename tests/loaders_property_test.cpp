@@ -101,6 +101,13 @@ std::string read_all(const fs::path& p) {
   return text;
 }
 
+// `text` as the new content of p: the old file is removed first, since rewriting a file in place
+// (truncating it) makes ext4 flush it to disk on close, which would dominate the test's time.
+void write_fresh(const fs::path& p, const std::string& text) {
+  fs::remove(p);
+  std::ofstream(p, std::ios::binary) << text;
+}
+
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> lines;
   std::stringstream in(text);
@@ -206,10 +213,7 @@ void check_subject(const Subject& s, int mutations, std::uint64_t seed, const fs
       text = mutate(text, rng, then);
       what += ", then " + then;
     }
-    {
-      std::ofstream out(copy, std::ios::binary | std::ios::trunc);
-      out << text;
-    }
+    write_fresh(copy, text);
     try {
       s.load(copy.string());
       ++loaded;
@@ -221,10 +225,7 @@ void check_subject(const Subject& s, int mutations, std::uint64_t seed, const fs
                     << ": " << e.what() << "\n--- text:\n" << text;
     }
   }
-  {
-    std::ofstream out(copy, std::ios::binary | std::ios::trunc);
-    out << original;  // other subjects may read this file
-  }
+  write_fresh(copy, original);  // other subjects may read this file
   // the property says little unless both outcomes occur
   EXPECT_GT(refused, mutations / 10) << s.file;
   ::testing::Test::RecordProperty(fs::path(s.file).stem().string() + "_loaded", loaded);
@@ -263,10 +264,7 @@ TEST(LoadersProperty, TheBinaryAnswersMutatedInputsWithExitZeroOrTwo) {
     for (int m = 0; m < 12; ++m) {
       std::string what;
       const std::string text = mutate(original, rng, what);
-      {
-        std::ofstream o(copy, std::ios::binary | std::ios::trunc);
-        o << text;
-      }
+      write_fresh(copy, text);
       std::string cmd = c.command;
       cmd.replace(cmd.find("{}"), 2, copy.string());
       const std::string log = (dir.path() / "log.txt").string();
@@ -392,7 +390,7 @@ TEST(LoadersProperty, EveryMutationOfACheckpointResumesOrIsAnInputError) {
       fs::copy(stopped, dir, fs::copy_options::recursive);
       std::string what;
       const std::string text = mutated_checkpoint(original, rng, what);
-      std::ofstream(dir / "checkpoint.yaml", std::ios::binary | std::ios::trunc) << text;
+      write_fresh(dir / "checkpoint.yaml", text);
       try {
         EXPECT_TRUE(run_dir(dir, (dir / "config.yaml").string(), true)) << what;
         ++resumed;
@@ -426,7 +424,7 @@ TEST(LoadersProperty, TheBinaryResumesAMutatedCheckpointOrExitsTwo) {
     fs::copy(stopped, dir, fs::copy_options::recursive);
     std::string what;
     const std::string text = mutated_checkpoint(original, rng, what);
-    std::ofstream(dir / "checkpoint.yaml", std::ios::binary | std::ios::trunc) << text;
+    write_fresh(dir / "checkpoint.yaml", text);
     const std::string log = (root.path() / "log.txt").string();
     const int status = std::system(("timeout 10 " + std::string(LRWALK_BINARY) + " evolve --resume " +
                                     dir.string() + " > " + log + " 2>&1").c_str());
