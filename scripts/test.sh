@@ -32,8 +32,8 @@ phase ctest ctest --output-on-failure -j "$(nproc)" --timeout 600
 # the main build runs on the same code.
 if [ "${CI:-}" = "true" ]; then
   san="$build-sanitize"
-  files="loaders_property;config;shipped_configs;shipped_genotypes;genotype;simulation;trial;trial3d"
-  files+=";batch;batch_trial;evolve;rsil;mpi;terrain;terrain3d;model3d"
+  files="loaders_property;config;shipped_configs;shipped_genotypes;genotype*;simulation;trial;trial3d"
+  files+=";batch;batch_trial;evolve*;rsil;mpi;terrain;terrain3d;model3d"
   cmake -S "$here" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
     -DLRWALK_SANITIZE=ON -DLRWALK_MPI=OFF -DLRWALK_BUILD_BENCHMARKS=OFF -DLRWALK_PYTHON=OFF \
     -DLRWALK_TEST_FILES="$files" > /dev/null
