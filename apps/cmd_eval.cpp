@@ -66,11 +66,11 @@ parallel::mpi::SessionSetup mpi_session(const EvalArgs& a, const EvalTrial& t) {
   return {t.runner, "eval\n" + t.model + "\n" + t.resolved, a.threads};
 }
 
-// K.csv -> K.terrain.csv (K -> K.terrain.csv without the extension)
-std::string terrain_path_beside(const std::string& kinematics) {
+// K.csv -> K<suffix> (K -> K<suffix>): K.terrain.csv, K.config.yaml
+std::string path_beside(const std::string& kinematics, const char* suffix) {
   std::filesystem::path p(kinematics);
   if (p.extension() == ".csv") p.replace_extension();
-  return p.string() + ".terrain.csv";
+  return p.string() + suffix;
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -150,15 +150,18 @@ int run_eval(const EvalArgs& a) {
   }
   trials.commit();
   const std::string resolved = a.out + ".config.yaml";
-  write_file_atomic(resolved, "# resolved trial config of " +
-                                  (a.config.empty() ? std::string("the built-in defaults")
-                                                    : a.config) +
-                                  " (defaults filled in)\n" + et.resolved);
+  const std::string resolved_text = "# resolved trial config of " +
+                                    (a.config.empty() ? std::string("the built-in defaults")
+                                                      : a.config) +
+                                    " (defaults filled in)\n" + et.resolved;
+  write_file_atomic(resolved, resolved_text);
   std::string terrain_csv;
   if (kin) {
     kin->commit();
-    terrain_csv = terrain_path_beside(a.kinematics);
+    terrain_csv = path_beside(a.kinematics, ".terrain.csv");
     write_terrain(terrain_csv);
+    // the model's geometry for scripts/view, beside the kinematics it draws
+    write_file_atomic(path_beside(a.kinematics, ".config.yaml"), resolved_text);
   }
 
   // the table

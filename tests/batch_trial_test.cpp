@@ -24,6 +24,7 @@
 #include "lrwalk/parallel/evaluator.hpp"
 #include "lrwalk/trial/runner2d.hpp"
 #include "lrwalk/trial/evaluate.hpp"
+#include "lrwalk_binary.hpp"
 
 namespace lrwalk::trial {
 namespace {
@@ -135,13 +136,12 @@ std::string file_text(const std::filesystem::path& p) {
 
 TEST(BatchTrial, EvalCsvIsByteIdenticalWithSimdAutoAndOffAndSaysWhichKernelRan) {
   const test_util::TempDir dir("lrwalk_batch_trial", "eval");
-  const std::string base = std::string(LRWALK_BINARY) + " eval " + kRoot +
+  const std::string base = "eval " + std::string(kRoot) +
                            "/configs/genotypes/paper2d/lpd_seed3.yaml -n 20 --seed 6 --set time_cap=8 -j 2 ";
   const auto run = [&](const std::string& simd, const std::string& name) {
-    const std::string log = (dir.path() / (name + ".log")).string();
-    const std::string cmd = base + simd + " -o " + (dir.path() / (name + ".csv")).string() + " > " + log + " 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << file_text(log);
-    return file_text(log);
+    const auto r = test_util::run_lrwalk(base + simd + " -o " + (dir.path() / (name + ".csv")).string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return r.output;
   };
   const std::string log_auto = run("", "auto");
   const std::string log_off = run("--simd off", "off");
@@ -150,8 +150,7 @@ TEST(BatchTrial, EvalCsvIsByteIdenticalWithSimdAutoAndOffAndSaysWhichKernelRan) 
   EXPECT_EQ(csv, file_text(dir.path() / "off.csv"));
   EXPECT_NE(log_auto.find("trials on " + core::describe(core::best_simd_target())), std::string::npos) << log_auto;
   EXPECT_NE(log_off.find("trials on scalar"), std::string::npos) << log_off;
-  const std::string bad = base + "--simd fast -o " + (dir.path() / "bad.csv").string() + " > /dev/null 2>&1";
-  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+  EXPECT_EQ(test_util::run_lrwalk(base + "--simd fast -o " + (dir.path() / "bad.csv").string()).exit_code, 2);
 }
 
 TEST(BatchTrial, SimdTakesAutoOrOffAndNothingElse) {

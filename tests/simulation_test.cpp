@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "lrwalk/model2d/energy.hpp"
+#include "lrwalk_binary.hpp"
 
 namespace lrwalk::sim {
 namespace {
@@ -95,25 +96,7 @@ TEST(SimulationConfig, OverridesReachEveryKey) {
 
 // ---- the command line, end to end ---------------------------------------------------------
 
-struct RunResult {
-  int exit_code;
-  std::string output;
-};
-
-RunResult run_lrwalk(const std::string& args) {
-  // one output file per process and call: ctest runs the CLI tests in parallel
-  static int calls = 0;
-  const fs::path out = fs::temp_directory_path() / ("lrwalk_cli_output_" + std::to_string(::getpid()) +
-                                                    "_" + std::to_string(++calls) + ".txt");
-  const std::string cmd = std::string(LRWALK_BINARY) + " " + args + " > " + out.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(out);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  in.close();
-  fs::remove(out);
-  return {WEXITSTATUS(status), ss.str()};
-}
+using test_util::run_lrwalk;
 
 class SimulateCli : public ::testing::Test {
  protected:

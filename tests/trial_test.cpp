@@ -21,6 +21,7 @@
 #include "lrwalk/trial/evaluate.hpp"
 #include "lrwalk/walker/walker.hpp"
 #include "lrwalk/trial/sensors.hpp"
+#include "lrwalk_binary.hpp"
 
 namespace lrwalk::trial {
 namespace {
@@ -588,19 +589,7 @@ class EvalCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  struct Result {
-    int exit_code;
-    std::string output;
-  };
-  Result lrwalk(const std::string& args) const {
-    const std::string out = path("stdout.txt");
-    const std::string cmd = std::string(LRWALK_BINARY) + " " + args + " > " + out + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    std::ifstream in(out);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return {WEXITSTATUS(status), ss.str()};
-  }
+  static test_util::BinaryResult lrwalk(const std::string& args) { return test_util::run_lrwalk(args); }
   static std::vector<std::string> lines(const std::string& file) {
     std::ifstream in(file);
     std::vector<std::string> v;

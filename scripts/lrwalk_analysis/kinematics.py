@@ -1,6 +1,9 @@
 """Kinematics trajectories of ``lrwalk eval --kinematics K.csv`` (one row per recorded step: t,
 q_*, qd_*, heel/toe contact flags, stance, double_stance, tau_*, torque_cost, hip_x; the terrain
-profile beside it in K.terrain.csv), and running ``lrwalk eval`` to make them.
+profile beside it in K.terrain.csv, the resolved trial config in K.config.yaml), and running
+``lrwalk eval`` to make them. A 2D trial's DataFrame carries the model's segment geometry, read
+from that config, in ``kin.attrs["geometry"]`` (:class:`.geometry.Geometry2d`; Table 1's when
+there is no config), which :func:`.geometry.stick_points` draws with.
 
 A 3D trial (the Flame walker) writes other columns (hip_x/y/z, torso_pitch/roll/yaw, joint angles,
 the same contact flags, then each body's pose ``<body>_x.._qz``) and a heightfield ``x,y,z`` beside
@@ -19,6 +22,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from .geometry import Geometry2d
 from .rundir import Run, Stage
 
 #: The lrwalk binary of this checkout (LRWALK_BUILD_DIR as scripts/build.sh uses it).
@@ -38,19 +42,44 @@ def default_lrwalk_binary() -> Path:
     return Path(build) / "lrwalk" if build else PROJECT_ROOT / "build" / "lrwalk"
 
 
+def _path_beside(kinematics_path, suffix: str) -> Path:
+    p = Path(kinematics_path)
+    return p.with_name(p.stem + suffix) if p.suffix == ".csv" else Path(str(p) + suffix)
+
+
 def terrain_path_for(kinematics_path) -> Path:
     """Where ``lrwalk eval`` writes the terrain beside K.csv: K.terrain.csv."""
-    p = Path(kinematics_path)
-    return p.with_name(p.stem + ".terrain.csv") if p.suffix == ".csv" else Path(str(p) + ".terrain.csv")
+    return _path_beside(kinematics_path, ".terrain.csv")
 
 
-def load_kinematics(path) -> pd.DataFrame:
+def config_path_for(kinematics_path) -> Path:
+    """Where ``lrwalk eval`` writes the resolved trial config beside K.csv: K.config.yaml."""
+    return _path_beside(kinematics_path, ".config.yaml")
+
+
+def load_geometry2d(config_path) -> Geometry2d:
+    """The segment geometry of a resolved 2D trial config (its ``model:`` section)."""
+    try:
+        doc = yaml.safe_load(Path(config_path).read_text())
+    except yaml.YAMLError as e:
+        raise ValueError(f"{config_path}: not a YAML trial config ({e})") from e
+    if not isinstance(doc, dict) or not isinstance(doc.get("model"), dict):
+        raise ValueError(f"{config_path}: not a resolved 2D trial config (no model: section)")
+    return Geometry2d.from_model(doc["model"])
+
+
+def load_kinematics(path, config=None) -> pd.DataFrame:
+    """A 2D trial's kinematics, with the geometry of ``config`` (default: K.config.yaml beside it,
+    when there is one) in ``attrs["geometry"]``."""
     kin = pd.read_csv(path)
     missing = [c for c in REQUIRED_COLUMNS if c not in kin.columns]
     if missing:
         raise ValueError(f"{path}: not an lrwalk kinematics CSV (missing columns {', '.join(missing)})")
     if kin.empty:
         raise ValueError(f"{path}: no rows")
+    config_path = Path(config) if config is not None else config_path_for(path)
+    if config is not None or config_path.exists():
+        kin.attrs["geometry"] = load_geometry2d(config_path)
     return kin
 
 

@@ -1,6 +1,7 @@
 """``scripts/view K.csv --out gait.html [--gif gait.gif]``: watch a trial of ``lrwalk eval
---kinematics K.csv`` (its terrain is read from K.terrain.csv beside it) in one self-contained
-HTML page, and/or write an animated GIF of it.
+--kinematics K.csv`` (its terrain is read from K.terrain.csv beside it, the walker's segment
+lengths and feet from the resolved trial config K.config.yaml) in one self-contained HTML page,
+and/or write an animated GIF of it.
 
 3D: a kinematics CSV of a 3D trial (the Flame walker, ``lrwalk eval ... -c configs/trial/paper3d.yaml``;
 recognised by its body-pose columns such as torso_qw) gets the 3D page instead: each body drawn as
@@ -16,6 +17,7 @@ import sys
 from pathlib import Path
 
 from .kinematics import (
+    config_path_for,
     kinematics_is_3d,
     load_heightfield,
     load_kinematics,
@@ -32,6 +34,8 @@ def parse_args(argv):
     p.add_argument("--out", type=Path, help="HTML page to write (default: K.html unless --gif is given)")
     p.add_argument("--gif", type=Path, help="animated GIF to write")
     p.add_argument("--terrain", type=Path, help="terrain CSV (default: K.terrain.csv; x,y,z for a 3D trial)")
+    p.add_argument("--config", type=Path,
+                   help="resolved trial config whose model geometry is drawn (2D; default: K.config.yaml)")
     p.add_argument("--rate", type=float, default=100.0, help="frames per simulated second in the page (default 100)")
     p.add_argument("--gif-fps", type=int, default=25, help="GIF frames per second (default 25)")
     p.add_argument("--gif-playback", type=float, default=1.0,
@@ -45,12 +49,15 @@ def main(argv=None) -> int:
     args = parse_args(sys.argv[1:] if argv is None else argv)
     try:
         three_d = kinematics_is_3d(args.kinematics)
-        kin = (load_kinematics3d if three_d else load_kinematics)(args.kinematics)
+        kin = load_kinematics3d(args.kinematics) if three_d else load_kinematics(args.kinematics, args.config)
         terrain_file = args.terrain or terrain_path_for(args.kinematics)
         terrain = (load_heightfield if three_d else load_terrain)(terrain_file)
     except (OSError, ValueError) as e:
         print(f"scripts/view: {e}", file=sys.stderr)
         return 2
+    if not three_d and "geometry" not in kin.attrs:
+        print(f"scripts/view: no trial config at {config_path_for(args.kinematics)}: drawing Table 1's "
+              "segment geometry", file=sys.stderr)
     if terrain is None:
         print(f"scripts/view: no terrain at {terrain_file}: drawing the walker without it", file=sys.stderr)
     # the 3D page and GIF for a 3D trial, else the 2D ones (imported only when written)

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from conftest import WALK
-from lrwalk_analysis.geometry import stick_points
-from lrwalk_analysis.kinematics import load_kinematics, load_terrain, terrain_path_for
+from conftest import ROOT, WALK
+from lrwalk_analysis.geometry import Geometry2d, stick_points
+from lrwalk_analysis.kinematics import config_path_for, load_kinematics, load_terrain, terrain_path_for
 
 ZERO = {f"q_{c}": 0.0 for c in ("torso", "hip_l", "knee_l", "ankle_l", "hip_r", "knee_r", "ankle_r")}
 
@@ -36,3 +36,51 @@ def test_feet_touch_the_terrain_where_contacts_say_so():
         down = kin[point].to_numpy() > 0
         ground = np.interp(p[point][down, 0], ter["x"], ter["y"])
         assert np.all(np.abs(p[point][down, 1] - ground) < 0.02), point   # penalty contact sinks mm
+
+
+def _link_lengths(p):
+    """Hip-knee, knee-ankle, ankle-heel and ankle-toe distances of stick_points output."""
+    d = lambda a, b: np.linalg.norm(p[a] - p[b], axis=-1)
+    return d("hip", "knee_l"), d("knee_l", "ankle_l"), d("ankle_l", "heel_l"), d("ankle_l", "toe_l")
+
+
+def test_the_geometry_is_the_resolved_trial_config_beside_the_kinematics(tmp_path):
+    import shutil
+
+    from lrwalk_analysis.viewer import frame_data
+
+    kin_path = tmp_path / "k.csv"
+    shutil.copy(WALK, kin_path)
+    # no config beside it: Table 1's geometry
+    default = load_kinematics(kin_path)
+    assert "geometry" not in default.attrs
+    thigh, shank, heel, toe = _link_lengths(stick_points(default))
+    assert thigh == pytest.approx(0.43) and shank == pytest.approx(0.43)
+    # an overridden model: the drawing follows it, also through the viewer's frame sampling
+    (tmp_path / "k.config.yaml").write_text(
+        "# resolved trial config\nmodel:\n  thigh: {mass: 7, length: 0.5, com: 0.2, inertia: 0.1}\n"
+        "  shank: {mass: 3, length: 0.4, com: 0.2, inertia: 0.05}\n"
+        "  foot: {mass: 1, length: 0.25, heel_to_instep: 0.06, ankle_height: 0.07, inertia: 0.005}\n")
+    kin = load_kinematics(kin_path)
+    assert kin.attrs["geometry"] == Geometry2d(thigh_length_m=0.5, shank_length_m=0.4,
+                                               heel_in_foot_m=(-0.06, -0.07), toe_in_foot_m=(0.19, -0.07))
+    thigh, shank, heel, toe = _link_lengths(stick_points(kin))
+    assert thigh == pytest.approx(0.5) and shank == pytest.approx(0.4)
+    assert heel == pytest.approx(np.hypot(0.06, 0.07)) and toe == pytest.approx(np.hypot(0.19, 0.07))
+    pts = np.asarray(frame_data(kin, None)["p"]).reshape(-1, 10, 2)
+    assert np.linalg.norm(pts[:, 0] - pts[:, 2], axis=-1) == pytest.approx(0.5, abs=2e-4)  # hip-knee_l
+    # a file that is not a resolved trial config is an error naming it
+    (tmp_path / "k.config.yaml").write_text("seed: 1\n")
+    with pytest.raises(ValueError, match="k.config.yaml"):
+        load_kinematics(kin_path)
+
+
+def test_lrwalk_eval_writes_the_config_beside_the_kinematics_with_table_1s_geometry(lrwalk_binary, tmp_path):
+    import subprocess
+
+    kin_path = tmp_path / "k.csv"
+    subprocess.run([str(lrwalk_binary), "eval", str(ROOT / "configs/genotypes/step_lpd.yaml"), "-n", "1",
+                    "--seed", "1", "--set", "time_cap=1", "-o", str(tmp_path / "t.csv"), "--kinematics",
+                    str(kin_path)], check=True, capture_output=True)
+    assert config_path_for(kin_path).read_text() == (tmp_path / "t.csv.config.yaml").read_text()
+    assert load_kinematics(kin_path).attrs["geometry"] == Geometry2d()

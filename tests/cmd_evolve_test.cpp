@@ -1,0 +1,101 @@
+// `lrwalk evolve` and `lrwalk tournament` through the binary (apps/cmd_evolve): the run
+// directory, refusing to overwrite it, exit code 2 with file and line, --resume's rules.
+#include <gtest/gtest.h>
+
+#include "evolve_fixtures.hpp"
+#include "lrwalk_binary.hpp"
+
+namespace lrwalk::evolve {
+namespace {
+
+using namespace lrwalk::evolve::test;
+
+// ---- the CLI ------------------------------------------------------------------------------------
+
+using test_util::run_lrwalk;
+
+TEST(EvolveCli, WritesTheRunDirectoryAndRefusesToOverwriteIt) {
+  const fs::path dir = fresh_dir("cli_run");
+  auto r = run_lrwalk("evolve " + tiny_path() + " --out " + dir.string() + " --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("summary.yaml"), std::string::npos) << r.output;
+  // the same results as the library run with the config's seed
+  expect_same_outputs(reference_run(), dir);
+
+  r = run_lrwalk("evolve " + tiny_path() + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+  expect_same_outputs(reference_run(), dir);
+
+  // resuming the finished run does nothing and succeeds
+  r = run_lrwalk("evolve --resume " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  expect_same_outputs(reference_run(), dir);
+
+  r = run_lrwalk("evolve " + tiny_path() + " --out " + dir.string() + " --force --threads 1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  expect_same_outputs(reference_run(), dir);
+}
+
+TEST(EvolveCli, ABadConfigKeyIsExitCode2WithFileAndLine) {
+  std::string cfg = kTinyConfig;
+  const std::string needle = "strategy: {population: 12, sigma: 0.005}";
+  const auto pos = cfg.find(needle);  // the fil stage's strategy
+  ASSERT_NE(pos, std::string::npos);
+  cfg.replace(pos, needle.size(), "strategy: {population: 12, sigmaa: 0.005}");
+  const int line = 1 + static_cast<int>(std::count(cfg.begin(), cfg.begin() + static_cast<long>(pos), '\n'));
+  const fs::path bad = scratch() / "bad_key.yaml";
+  std::ofstream(bad) << cfg;
+  const fs::path dir = fresh_dir("cli_bad");
+  const auto r = run_lrwalk("evolve " + bad.string() + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(bad.string() + ":" + std::to_string(line)), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sigmaa"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "checkpoint.yaml"));
+  // and through --set
+  const auto s = run_lrwalk("evolve " + tiny_path() + " --set 'stages[1].strategy.sigmaa=1' --out " + dir.string());
+  EXPECT_EQ(s.exit_code, 2) << s.output;
+}
+
+TEST(EvolveCli, ResumeTakesOnlyTheThreadsOverrideAndSaysWhenThereIsNoCheckpoint) {
+  const fs::path dir = stopped_in_fil("cli_resume_set");
+  auto r = run_lrwalk("evolve --resume " + dir.string() + " --set seed=4");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--set seed=4"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("only threads"), std::string::npos) << r.output;
+  r = run_lrwalk("evolve --resume " + dir.string() + " --set threads=-3");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  r = run_lrwalk("evolve --resume " + dir.string() + " --set threads=2");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  expect_same_outputs(reference_run(), dir);
+  // killed before the first checkpoint
+  fs::remove(dir / "checkpoint.yaml");
+  r = run_lrwalk("evolve --resume " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("before its first checkpoint"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+}
+
+TEST(EvolveCli, BadOptionsAndOutputPathsAreExitCode2NamingThem) {
+  const fs::path file = scratch() / "a_file";
+  std::ofstream(file) << "x";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"evolve " + tiny_path() + " -j -4", "--threads"},
+      {"evolve " + tiny_path() + " --out " + (file / "run").string(), "a_file"},
+      {"evolve " + scratch().string(), "config"},
+      {"tournament " + reference_run().string() + " --tournament-terrains 0", "--tournament-terrains"},
+      {"tournament " + reference_run().string() + " --tournament-terrains 2000000000", "--tournament-terrains"},
+      {"tournament " + reference_run().string() + " --terrains -1", "--terrains"},
+      {"tournament " + reference_run().string() + " --seed -1", "--seed"},
+  };
+  for (const auto& [args, named] : cases) {
+    const auto r = run_lrwalk(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(named), std::string::npos) << args << "\n" << r.output;
+  }
+}
+
+
+}  // namespace
+}  // namespace lrwalk::evolve
