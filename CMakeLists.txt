@@ -154,7 +154,7 @@ if(LRWALK_BUILD_TESTS)
   file(GLOB_RECURSE LRWALK_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
   # a test binary of some of the files (the sanitizer build of scripts/test.sh): tests/<name>_test.cpp,
   # where a name may be a glob (evolve*: evolve_test.cpp, evolve_checkpoint_test.cpp, ...)
-  set(LRWALK_TEST_FILES "" CACHE STRING "Only these test files, by name or glob (config;evolve*: tests/config_test.cpp, tests/evolve*_test.cpp); empty: all")
+  set(LRWALK_TEST_FILES "" CACHE STRING "Only these test files, by name or glob (config;terrain*: tests/config_test.cpp, tests/terrain*_test.cpp); empty: all")
   if(LRWALK_TEST_FILES)
     set(LRWALK_TEST_SOURCES "")
     foreach(name IN LISTS LRWALK_TEST_FILES)

@@ -33,7 +33,8 @@ phase ctest ctest --output-on-failure -j "$(nproc)" --timeout 600
 if [ "${CI:-}" = "true" ]; then
   san="$build-sanitize"
   files="loaders_property;config;shipped_configs;shipped_genotypes;genotype*;simulation;trial;trial3d"
-  files+=";batch;batch_trial;evolve*;rsil;mpi;terrain;terrain3d;model3d"
+  files+=";batch;batch_trial;strategy;population;pruning;experiment;checkpoint;run_directory"
+  files+=";tournament;rsil;mpi;terrain;terrain3d;model3d"
   cmake -S "$here" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
     -DLRWALK_SANITIZE=ON -DLRWALK_MPI=OFF -DLRWALK_BUILD_BENCHMARKS=OFF -DLRWALK_PYTHON=OFF \
     -DLRWALK_TEST_FILES="$files" > /dev/null
