@@ -115,6 +115,11 @@ if(LRWALK_MPI)
   endif()
 endif()
 message(STATUS "lrwalk: MPI support ${LRWALK_HAVE_MPI}")
+# the MPI fault-injection hook (LRWALK_TEST_MPI_FAULT, tests/python/test_mpi.py) exists only in
+# builds with the tests
+if(LRWALK_BUILD_TESTS)
+  target_compile_definitions(lrwalk_parallel PRIVATE LRWALK_TEST_HOOKS)
+endif()
 
 # ---- the command-line tool ----------------------------------------------------------------------
 file(GLOB LRWALK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)

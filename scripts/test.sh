@@ -34,7 +34,7 @@ if [ "${CI:-}" = "true" ]; then
   san="$build-sanitize"
   files="loaders_property;config;shipped_configs;shipped_genotypes;genotype*;simulation;trial;trial3d"
   files+=";batch;batch_trial;strategy;population;pruning;experiment;checkpoint;run_directory"
-  files+=";tournament;rsil;mpi;terrain;terrain3d;model3d"
+  files+=";tournament;rsil;mpi;work_queue;mpi_liveness;terrain;terrain3d;model3d"
   cmake -S "$here" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
     -DLRWALK_SANITIZE=ON -DLRWALK_MPI=OFF -DLRWALK_BUILD_BENCHMARKS=OFF -DLRWALK_PYTHON=OFF \
     -DLRWALK_TEST_FILES="$files" > /dev/null
@@ -44,6 +44,7 @@ if [ "${CI:-}" = "true" ]; then
   only+=':Trial3dConfig.*:Trial3dLayout.*:Trial3dSensors.*:Trial3dMask.*:Model3dParams.*:Terrain*'
   only+=':Roles.*:TrialAccounting.*:GaitAccounting.*:TrialEnd.*:Controller.*:Evaluate.*:Summary.*'
   only+=':StepBatch.*:BatchTrial.*:Operators.*:PdPopulation.*:Bootstrap.*:Pruning.*:Rsil.*:Mpi*'
+  only+=':WorkQueue.*'
   only+=':EvolveRun.FollowsTheStagedPipeline:EvolveRun.StopInThePruningStage*'
   only+=':EvolveRun.CrashBetweenCheckpoints*:EvolveRun.CorruptCheckpointIsRefused'
   only+=':EvolveRun.ACheckpointIsChecked*:EvolveRun.ResumeChecksTheRunDirectory*'

@@ -27,6 +27,9 @@
 
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/error.hpp"
+#include "lrwalk/parallel/mpi_liveness.hpp"
+#include "lrwalk/parallel/mpi_signals.hpp"
+#include "lrwalk/parallel/work_queue.hpp"
 #endif
 
 namespace lrwalk::parallel::mpi {
@@ -125,24 +128,6 @@ bool launched_by_mpi() {
   return false;
 }
 
-std::string host_name() {
-  char buf[256] = {};
-  if (::gethostname(buf, sizeof buf - 1) != 0) return "?";
-  return buf;
-}
-
-// the kernel boot and pid namespace of this process: processes with the same one see each other's
-// pids (same machine, same container)
-std::string pid_space() {
-  std::ifstream in("/proc/sys/kernel/random/boot_id");
-  std::string boot;
-  std::getline(in, boot);
-  char ns[128] = {};
-  const auto n = ::readlink("/proc/self/ns/pid", ns, sizeof ns - 1);
-  if (boot.empty() || n <= 0) return "";
-  return boot + "/" + std::string(ns, static_cast<std::size_t>(n));
-}
-
 std::string fmt_s(double s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", s);
@@ -190,27 +175,9 @@ bool try_receive(int source, std::vector<char>& bytes, int& from) {
          MPI_SUCCESS;
 }
 
-// true when a process of this host has ended (gone, or a zombie not yet reaped)
-bool process_gone(long pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  if (!in || !std::getline(in, line)) return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
-  const auto paren = line.rfind(')');
-  const char state = paren != std::string::npos && paren + 2 < line.size() ? line[paren + 2] : '?';
-  return state == 'Z' || state == 'X';
-}
-
-// SIGTERM on rank 0: mpirun (or the scheduler) is ending the job, typically because a rank died;
-// the polling loop notices and says so before the SIGKILL that follows (Open MPI waits 1 s,
-// odls_base_sigkill_timeout; Slurm KillWait)
-volatile std::sig_atomic_t g_terminated = 0;
-extern "C" void on_sigterm_rank0(int) { g_terminated = 1; }
-// SIGTERM on a worker: live on for a second (until SIGKILL or this alarm), so that rank 0 still
-// finds the rank that died first, not the ones that mpirun is now terminating
-extern "C" void on_sigterm_worker(int) { ::alarm(1); }
-
-// test hook (tests/python/test_mpi.py): LRWALK_TEST_MPI_FAULT=RANK:CHUNK:kill|hang makes worker
-// RANK kill itself (SIGKILL) or hang when it receives its CHUNK-th chunk
+// test hook (tests/python/test_mpi.py), compiled only into builds with the tests
+// (LRWALK_TEST_HOOKS): LRWALK_TEST_MPI_FAULT=RANK:CHUNK:kill|hang makes worker RANK kill itself
+// (SIGKILL) or hang when it receives its CHUNK-th chunk
 struct FaultHook {
   int rank = -1;
   long long chunk = 0;
@@ -218,6 +185,7 @@ struct FaultHook {
 };
 FaultHook fault_hook() {
   FaultHook h;
+#ifdef LRWALK_TEST_HOOKS
   const char* v = std::getenv("LRWALK_TEST_MPI_FAULT");
   if (!v) return h;
   const std::string s(v);
@@ -226,6 +194,7 @@ FaultHook fault_hook() {
   h.rank = std::atoi(s.substr(0, a).c_str());
   h.chunk = std::atoll(s.substr(a + 1, b - a - 1).c_str());
   h.hang = s.substr(b + 1) == "hang";
+#endif
   return h;
 }
 
@@ -259,20 +228,14 @@ class MpiEvaluator final : public Evaluator {
         info_(std::move(info)), options_(options) {
     total_threads_ = options_.rank0_evaluates ? threads_ : 0;
     for (const auto& p : peers_) total_threads_ += p.threads;
-    g_terminated = 0;
-    struct sigaction sa = {};
-    sa.sa_handler = on_sigterm_rank0;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGTERM, &sa, &old_sigterm_);
   }
 
   ~MpiEvaluator() override {
     // the launcher ended the job while rank 0 was busy elsewhere: say so now
-    if (g_terminated) fail_terminated();
+    if (sigterm_.raised()) fail_terminated();
     // end of the session: the workers drop their runner (and wait for the next session)
     const auto end = wire::encode_signal(wire::MessageType::end_session);
     for (const auto& p : peers_) send_bytes(p.rank, end, options_.timeout_s);
-    sigaction(SIGTERM, &old_sigterm_, nullptr);
   }
 
   void evaluate(std::span<const EvalTask> tasks, std::span<trial::TrialOutcome> out) override;
@@ -289,7 +252,7 @@ class MpiEvaluator final : public Evaluator {
   int total_threads_ = 0;
   std::uint64_t batch_ = 0;
   bool broken_ = false;
-  struct sigaction old_sigterm_ = {};
+  SigtermWatch sigterm_;  // the launcher ending the job while this evaluator runs
 };
 
 void MpiEvaluator::fail(const std::string& what) const {
@@ -297,7 +260,7 @@ void MpiEvaluator::fail(const std::string& what) const {
   if (info_.fault_hint) text += "lrwalk: " + info_.fault_hint() + "\n";
   std::fputs(text.c_str(), stderr);
   std::fflush(stderr);
-  if (g_terminated) std::_Exit(kRankFailureExitCode);  // the launcher is ending the job anyway
+  if (sigterm_.raised()) std::_Exit(kRankFailureExitCode);  // the launcher is ending the job anyway
   MPI_Abort(MPI_COMM_WORLD, kRankFailureExitCode);
   std::_Exit(kRankFailureExitCode);
 }
@@ -333,27 +296,8 @@ void MpiEvaluator::evaluate(std::span<const EvalTask> tasks, std::span<trial::Tr
   std::vector<std::string> texts(genotypes.size());  // genotype_to_yaml, made when first needed
   for (auto& p : peers_) p.has_genotype.assign(genotypes.size(), 0);
 
-  // the work queue: tasks [next, n) are not handed out yet; rank 0's own evaluation thread takes
-  // from it too. answered[i]: outcome i is in (each exactly once)
-  std::mutex mutex;
-  long long next = 0, answered_count = 0;
-  std::vector<char> answered(static_cast<std::size_t>(n), 0);
-  std::string double_answer;
-  const auto take = [&](int threads) {
-    std::lock_guard<std::mutex> lock(mutex);
-    const long long c = chunk_size(n - next, threads, total_threads_, options_.chunk);
-    const long long b = next;
-    next += c;
-    return std::pair{b, c};
-  };
-  const auto mark = [&](long long b, long long c) {  // under the mutex
-    for (long long i = b; i < b + c; ++i) {
-      if (answered[static_cast<std::size_t>(i)] && double_answer.empty())
-        double_answer = "trial " + std::to_string(i) + " of the batch was answered twice";
-      answered[static_cast<std::size_t>(i)] = 1;
-    }
-    answered_count += c;
-  };
+  // the work queue: rank 0's own evaluation thread takes from it too
+  WorkQueue queue(n, total_threads_, options_.chunk);
 
   // rank 0 evaluates chunks on its own threads beside the queue
   std::atomic<bool> local_done{!options_.rank0_evaluates}, local_failed{false}, cancel{false};
@@ -363,12 +307,11 @@ void MpiEvaluator::evaluate(std::span<const EvalTask> tasks, std::span<trial::Tr
     local = std::thread([&] {
       try {
         while (!cancel) {
-          const auto [b, c] = take(threads_);
+          const auto [b, c] = queue.take(threads_);
           if (c == 0) break;
           const auto ub = static_cast<std::size_t>(b), uc = static_cast<std::size_t>(c);
           run_tasks_openmp(*runner_, tasks.subspan(ub, uc), out.subspan(ub, uc), threads_);
-          std::lock_guard<std::mutex> lock(mutex);
-          mark(b, c);
+          queue.answer(b, c);
         }
       } catch (...) {
         local_error = std::current_exception();
@@ -380,7 +323,7 @@ void MpiEvaluator::evaluate(std::span<const EvalTask> tasks, std::span<trial::Tr
   // the workers: hand out chunks, collect outcomes, watch for faults
   std::string error;  // a task's error: no more work goes out; the batch fails when all are in
   const auto send_work = [&](Peer& p) {
-    const auto [b, c] = take(p.threads);
+    const auto [b, c] = queue.take(p.threads);
     if (c == 0) return false;
     wire::Work w;
     w.batch = batch_;
@@ -425,9 +368,9 @@ void MpiEvaluator::evaluate(std::span<const EvalTask> tasks, std::span<trial::Tr
     if (r.outcomes.size() != r.count)
       fail(p->name() + " sent " + std::to_string(r.outcomes.size()) + " outcomes for " +
            std::to_string(r.count) + " trials (protocol error)");
-    std::lock_guard<std::mutex> lock(mutex);
+    // the local thread writes other outcomes of `out`: [begin, begin + count) is this chunk's
     std::copy(r.outcomes.begin(), r.outcomes.end(), out.begin() + static_cast<long long>(r.begin));
-    mark(static_cast<long long>(r.begin), static_cast<long long>(r.count));
+    queue.answer(static_cast<long long>(r.begin), static_cast<long long>(r.count));
   };
 
   auto last_liveness = Clock::now();
@@ -435,7 +378,7 @@ void MpiEvaluator::evaluate(std::span<const EvalTask> tasks, std::span<trial::Tr
   Backoff backoff;
   for (;;) {
     bool progress = false;
-    if (g_terminated) fail_terminated();
+    if (sigterm_.raised()) fail_terminated();
     const bool failed = !error.empty() || local_failed;
     if (!failed)
       for (auto& p : peers_)
@@ -448,11 +391,7 @@ void MpiEvaluator::evaluate(std::span<const EvalTask> tasks, std::span<trial::Tr
     if (!error.empty()) cancel = true;
     const bool any_busy =
         std::any_of(peers_.begin(), peers_.end(), [](const Peer& p) { return p.busy; });
-    bool queue_empty = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      queue_empty = next >= n;
-    }
+    const bool queue_empty = queue.all_handed_out();
     if (!any_busy && local_done && (queue_empty || !error.empty() || local_failed)) break;
     // faults: a chunk out for too long, a worker process on this host gone
     for (const auto& p : peers_)
@@ -478,11 +417,7 @@ void MpiEvaluator::evaluate(std::span<const EvalTask> tasks, std::span<trial::Tr
     throw std::runtime_error(error);
   }
   // every task answered exactly once
-  if (!double_answer.empty() || answered_count != n ||
-      std::find(answered.begin(), answered.end(), 0) != answered.end())
-    fail("internal error: a batch of " + std::to_string(n) + " trials got " +
-         std::to_string(answered_count) + " answers" +
-         (double_answer.empty() ? "" : " (" + double_answer + ")"));
+  if (!queue.complete()) fail("internal error: " + queue.answers_report());
   trials_ += n;
 }
 
@@ -666,10 +601,7 @@ std::unique_ptr<Evaluator> make_evaluator(const SessionSetup& setup, const Sessi
 }
 
 int serve(const std::function<SessionSetup(const std::string&)>& setup, const Options& options) {
-  struct sigaction sa = {};
-  sa.sa_handler = on_sigterm_worker;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGTERM, &sa, nullptr);
+  install_worker_sigterm();
   const FaultHook hook = fault_hook();
   const int me = rank();
   const double send_timeout_s = std::max(options.timeout_s, 3600.0);
