@@ -169,7 +169,8 @@ class EvalTrial:
     command: str
 
     def remove_files(self):
-        for p in (self.kinematics, self.terrain, self.kinematics.with_name(f"trials_seed{self.seed}.csv"),
+        for p in (self.kinematics, self.terrain, config_path_for(self.kinematics),
+                  self.kinematics.with_name(f"trials_seed{self.seed}.csv"),
                   self.kinematics.with_name(f"trials_seed{self.seed}.csv.config.yaml")):
             p.unlink(missing_ok=True)
 

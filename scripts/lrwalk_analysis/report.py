@@ -17,6 +17,7 @@ import pandas as pd
 from . import density_figure, filmstrip_figure, fitness_figure, survival_figure, tables
 from .kinematics import (
     EvalTrial,
+    config_path_for,
     default_lrwalk_binary,
     load_kinematics,
     load_terrain,
@@ -205,6 +206,8 @@ def main(argv=None) -> int:
                     shutil.copy(t.kinematics, out / "gait_kinematics.csv")
                     if t.terrain.is_file():
                         shutil.copy(t.terrain, out / "gait_kinematics.terrain.csv")
+                    if config_path_for(t.kinematics).is_file():  # its geometry, for scripts/view
+                        shutil.copy(config_path_for(t.kinematics), out / "gait_kinematics.config.yaml")
                     td.path = out / "gait_kinematics.csv"
                 if not args.keep_kinematics:
                     t.remove_files()
