@@ -1,0 +1,114 @@
+// What a trial accounts step by step, factored out of its loop so that it can be tested on its
+// own: the torque cost C_tau (Eq. 4) and positive work, the stall rule, the normal ends, heel
+// strikes, step length and double stance, and the outcome made of them.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <span>
+
+#include "lrwalk/model2d/model.hpp"
+#include "lrwalk/trial/outcome.hpp"
+
+namespace lrwalk::trial {
+
+struct StallConfig;  // trial.hpp
+
+/// Torque cost and positive work of the actuators, integrated step by step.
+struct TrialAccounting {
+  double torque_cost_Nms = 0.0;  ///< Eq. 4: sum_n int |tau_n| dt
+  double positive_work_J = 0.0;  ///< sum_j int max(0, tau_j phi'_j) dt
+  /// Adds one step of length dt with constant actuator torques and joint rates (same order;
+  /// joint-limit torques are not actuators and are not counted). The trials pass the mean rate
+  /// over the step, (phi(t + dt) - phi(t)) / dt, which makes the work that of the step's constant
+  /// torque exactly, whatever the integrator.
+  void add_step(std::span<const double> torque_Nm, std::span<const double> joint_rate_radps,
+                double dt_s) {
+    double cost = 0.0, work = 0.0;
+    for (std::size_t j = 0; j < torque_Nm.size(); ++j) {
+      cost += std::abs(torque_Nm[j]);
+      const double p = torque_Nm[j] * joint_rate_radps[j];
+      work += p > 0.0 ? p : 0.0;
+    }
+    torque_cost_Nms += cost * dt_s;
+    positive_work_J += work * dt_s;
+  }
+  /// The 2D walker's six joints (Joint6 order).
+  void add_step(const model2d::Joint6& torque_Nm, const model2d::Joint6& joint_rate_radps,
+                double dt_s) {
+    add_step(std::span<const double>(torque_Nm.data(), model2d::kNumJoints),
+             std::span<const double>(joint_rate_radps.data(), model2d::kNumJoints), dt_s);
+  }
+};
+
+/// The stall rule of StallConfig: the hip x is sampled every window / kSamples seconds (rounded
+/// to whole steps) into a ring; after each sample from t = window on, the walker has stalled when
+/// it advanced less than min_progress since the sample one window back.
+class StallMonitor {
+ public:
+  static constexpr int kSamples = 50;
+  StallMonitor(const StallConfig& config, double dt_s, double x0_m);
+  /// Call after every step with the hip x; true when the walker has stalled.
+  bool after_step(double x_m);
+
+ private:
+  bool on_;
+  double min_progress_m_;
+  long long every_;
+  long long to_sample_;
+  int samples_ = 0;  // samples taken after the start
+  int slot_ = 0;     // ring index of the newest sample
+  std::array<double, kSamples + 1> x_{};
+};
+
+/// The normal ends of a trial after its step k (0-based), checked in this order: the torque
+/// budget spent (Section 2.7.2) or the positive-work budget (when > 0), the time cap of max_steps
+/// steps, no progress (the stall rule, fed the hip x). EndReason::none while the trial goes on.
+inline EndReason normal_end(const TrialAccounting& acc, double torque_budget_Nms, long long k,
+                            long long max_steps, StallMonitor& stall, double hip_x_m,
+                            double work_budget_J = 0.0) {
+  if (acc.torque_cost_Nms >= torque_budget_Nms) return EndReason::budget;
+  if (work_budget_J > 0.0 && acc.positive_work_J >= work_budget_J) return EndReason::budget;
+  if (k + 1 >= max_steps) return EndReason::time_cap;
+  if (stall.after_step(hip_x_m)) return EndReason::stalled;
+  return EndReason::none;
+}
+
+/// Heel strikes, step length and double stance from the per-step foot contact flags.
+/// A heel strike is a foot touching down (heel or toe) after at least kMinAirborne_s in the air:
+/// a foot that lifted off for less (a bounce or chatter of the penalty contact) does not make a
+/// new step. Step length pairs consecutive strikes of different feet only (a foot striking twice
+/// in a row replaces its own earlier strike).
+struct GaitAccounting {
+  /// A swing shorter than this is a bounce, s (a walking swing lasts ~0.4 s).
+  static constexpr double kMinAirborne_s = 0.05;
+  /// Adds the interval [t, t + dt) in which the feet have the given contact flags; ankle_x are
+  /// the ankles' x at t.
+  void add_step(double t_s, double dt_s, bool left_contact, bool right_contact,
+                double left_ankle_x_m, double right_ankle_x_m);
+  int heel_strikes = 0;
+  double first_strike_t_s = -1.0;  ///< time of the first heel strike, -1 before
+  double double_stance_s = 0.0;    ///< time in double stance since the first strike
+  double step_length_sum_m = 0.0;  ///< sum of |ankle x distance| of alternating strikes
+  int steps = 0;                   ///< number of alternating pairs in the sum
+  /// Percentage of double stance from the first strike to t_end (NaN before any strike).
+  double double_stance_pct(double t_end_s) const;
+  /// Mean step length (NaN without a pair).
+  double step_length_m() const;
+
+ private:
+  std::array<bool, 2> was_down_{true, true};    ///< each foot's flag at the previous step
+  std::array<double, 2> lift_t_s_{0.0, 0.0};    ///< when each foot last lifted off
+  int last_strike_leg_ = -1;
+  double last_strike_x_m_ = 0.0;
+  bool started_ = false;
+};
+
+/// The outcome and the paper's metrics of a trial that ended for `reason` at end_t after the hip
+/// travelled distance_m in x: fitness = distance (Section 2.7.2), C_mt = positive work /
+/// (weight distance) (Section 3.3), mean speed, step length and double stance (Table 5); the
+/// undefined metrics are NaN (see TrialOutcome).
+TrialOutcome trial_outcome(EndReason reason, double distance_m, double end_t_s,
+                           const TrialAccounting& acc, const GaitAccounting& gait, double weight_N);
+
+}  // namespace lrwalk::trial
