@@ -118,9 +118,8 @@ TEST(EvolveRun, ResumeChecksEveryRowAndFieldOfTheCsvFilesItReadsBack) {
   expect_same_outputs(reference_run(), dir);
 }
 
-// The lead's committed run directories (docs/results/) were written by earlier builds: a copy of
-// each reads back, checks and cuts back to its checkpoint without a byte changed (its rows up to
-// the checkpoint are all there is).
+// The committed run directories (docs/results/), written by earlier builds: a copy of each reads
+// back, checks and cuts back to its checkpoint without a byte changed in the rows it counts.
 TEST(EvolveRun, TheCommittedRunDirectoriesReadBackUnchanged) {
   int checked = 0;
   for (const auto& [run_name, run_seed] : {std::pair{"paper2d/seed1", 1}, std::pair{"paper2d/seed2", 2},
@@ -134,7 +133,10 @@ TEST(EvolveRun, TheCommittedRunDirectoriesReadBackUnchanged) {
     const std::uint64_t seed = d.run_seed();
     EXPECT_EQ(seed, static_cast<std::uint64_t>(run_seed)) << run_name;
     const auto [s, hashes] = d.read_checkpoint(cfg, write_config(cfg), seed);
-    EXPECT_FALSE(s.run_seed.has_value()) << "written before the seed was checkpoint data";
+    // written before the seed was checkpoint data, or resumed since by a build that records it
+    if (s.run_seed) {
+      EXPECT_EQ(*s.run_seed, seed) << run_name;
+    }
     // cut back to the checkpoint: the rows it counts stay byte for byte
     auto gens = lines(dir / "generations.csv");
     gens.resize(static_cast<std::size_t>(s.generation_rows) + 1);
