@@ -16,10 +16,7 @@
 namespace lrwalk::trial {
 
 terrain::Terrain2dParams trial_terrain_params(const TrialConfig& config) {
-  terrain::Terrain2dParams p = terrain::load_terrain_preset(config.terrain.preset);
-  if (config.terrain.length_m) p.length_m = *config.terrain.length_m;
-  terrain::validate(p, "terrain.length");
-  return p;
+  return with_terrain_length(terrain::load_terrain_preset(config.terrain.preset), config.terrain);
 }
 
 terrain::Profile trial_terrain(const terrain::Terrain2dParams& params, std::uint64_t seed,

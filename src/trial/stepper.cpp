@@ -39,7 +39,7 @@ Trial2dStepper::Trial2dStepper(const Model2d& model, const terrain::Profile& gro
       sink_(sink),
       dt_(cfg.integrator.dt_s),
       inv_dt_(1.0 / cfg.integrator.dt_s),
-      max_steps_(std::max(1LL, std::llround(cfg.time_cap_s / cfg.integrator.dt_s))),
+      max_steps_(cfg.max_steps(cfg.integrator.dt_s)),
       // steps to the next sink sample (a counter: no division in the loop)
       sink_every_(sink ? sink->every() : 1),
       // a knee is at most a thigh length below and beside the hip, where the ground is at most

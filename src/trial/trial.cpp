@@ -27,24 +27,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 void check_trial_config(const TrialConfig& c, const YamlDoc& doc, const std::string& prefix) {
   if (const char* lim = model2d::inverted_joint_limit(c.model))
     fail_at_key(doc, prefix + "model." + lim, "min <= max", "min > max");
-  if (c.time_cap_s / c.integrator.dt_s > 1e9)
-    fail_at_key(doc, prefix + "time_cap", "at most 1e9 steps of integrator.dt",
-         std::to_string(c.time_cap_s) + " s");
-  try {
-    (void)terrain::load_terrain_preset(c.terrain.preset);
-  } catch (const InputError& e) {
-    fail_at_key(doc, prefix + "terrain.preset", "a terrain preset name (e.g. paper2d, flat) or file",
-         e.what());
-  }
+  check_trial_rules(
+      c, c.integrator.dt_s, "integrator.dt", doc, prefix,
+      [](const std::string& preset) { (void)terrain::load_terrain_preset(preset); },
+      "a terrain preset name (e.g. paper2d, flat) or file");
 }
 
 TrialConfig load_trial_config(const std::string& path, const std::vector<std::string>& overrides) {
-  YamlDoc doc = path.empty() ? parse_yaml_text("{}", "<built-in trial defaults>")
-                             : load_yaml_file(path);
-  for (const auto& o : overrides) apply_override(doc, o);
-  TrialConfig c = read_config<TrialConfig>(doc);
-  check_trial_config(c, doc, "");
-  return c;
+  return load_trial_config_file<TrialConfig>(path, overrides, "<built-in trial defaults>",
+                                             check_trial_config);
 }
 
 // ---- accounting ---------------------------------------------------------------------------------

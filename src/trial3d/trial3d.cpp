@@ -32,32 +32,21 @@ bool foot_down(const Readout& r, int leg) {
 // ---- configuration ------------------------------------------------------------------------------
 
 void check_trial3d_config(const Trial3dConfig& c, const YamlDoc& doc, const std::string& prefix) {
-  if (c.time_cap_s / c.model.dt_s > 1e9)
-    fail_at_key(doc, prefix + "time_cap", "at most 1e9 steps of model.dt",
-                std::to_string(c.time_cap_s) + " s");
-  try {
-    (void)trial_terrain_params(c, c.terrain.preset);
-  } catch (const InputError& e) {
-    fail_at_key(doc, prefix + "terrain.preset",
-                "a heightfield preset (slightly_rough, rough_max, tournament_3d) or file", e.what());
-  }
+  trial::check_trial_rules(
+      c, c.model.dt_s, "model.dt", doc, prefix,
+      [&](const std::string& preset) { (void)trial_terrain_params(c, preset); },
+      "a heightfield preset (slightly_rough, rough_max, tournament_3d) or file");
 }
 
 Trial3dConfig load_trial3d_config(const std::string& path,
                                   const std::vector<std::string>& overrides) {
-  YamlDoc doc = path.empty() ? parse_yaml_text("{}", "<built-in 3D trial defaults>")
-                             : load_yaml_file(path);
-  for (const auto& o : overrides) apply_override(doc, o);
-  Trial3dConfig c = read_config<Trial3dConfig>(doc);
-  check_trial3d_config(c, doc, "");
-  return c;
+  return trial::load_trial_config_file<Trial3dConfig>(path, overrides,
+                                                      "<built-in 3D trial defaults>",
+                                                      check_trial3d_config);
 }
 
 terrain::Terrain3dParams trial_terrain_params(const Trial3dConfig& c, const std::string& preset) {
-  terrain::Terrain3dParams p = terrain::load_heightfield_preset(preset);
-  if (c.terrain.length_m) p.length_m = *c.terrain.length_m;
-  terrain::validate(p, "terrain.length");
-  return p;
+  return trial::with_terrain_length(terrain::load_heightfield_preset(preset), c.terrain);
 }
 
 // ---- kinematics output --------------------------------------------------------------------------
@@ -120,7 +109,7 @@ TrialOutcome run_trial3d(const control::LinearReactiveController& controller,
   model3d::ode_thread_init();
   const double dt = cfg.model.dt_s;
   const double inv_dt = 1.0 / dt;
-  const long long max_steps = std::max(1LL, std::llround(cfg.time_cap_s / dt));
+  const long long max_steps = cfg.max_steps(dt);
   const Fall3dConfig& fall = cfg.fall;
   model3d::FlameWorld world(cfg.model, ground, cfg.start.pose);
   const Readout& r = world.readout();

@@ -9,10 +9,9 @@
 
 #include "lrwalk/model2d/model.hpp"
 #include "lrwalk/trial/outcome.hpp"
+#include "lrwalk/trial/rules.hpp"
 
 namespace lrwalk::trial {
-
-struct StallConfig;  // trial.hpp
 
 /// Torque cost and positive work of the actuators, integrated step by step.
 struct TrialAccounting {

@@ -26,38 +26,12 @@
 #include "lrwalk/terrain/profile.hpp"
 #include "lrwalk/trial/accounting.hpp"
 #include "lrwalk/trial/outcome.hpp"
+#include "lrwalk/trial/rules.hpp"
 #include "lrwalk/trial/sink.hpp"
 
 namespace lrwalk::trial {
 
 // ---- configuration ------------------------------------------------------------------------------
-
-/// The ground of a trial: a terrain preset (terrain/<name>.yaml, e.g. paper2d or flat) or a
-/// preset file, generated anew for every trial from the trial's seed (evaluate.hpp).
-struct TrialTerrainConfig {
-  std::string preset = "paper2d";
-  std::optional<double> length_m;  ///< overrides the preset's profile length, m, > 0
-  template <class V>
-  void visit(V& v) {
-    v("preset", preset);
-    v("length", length_m, above(0, "m"));
-  }
-};
-
-/// Ends a trial in which the walker stopped making progress (e.g. stands still, or shuffles on
-/// the spot): the hip advanced less than min_progress in x over the last `window` seconds.
-/// Not a fall: the trial ends with the distance covered so far. The hip x is sampled 50 times per
-/// window (the window is rounded to a whole number of integrator steps per sample) and the rule
-/// is checked at every sample from t = window on.
-struct StallConfig {
-  double window_s = 5.0;         ///< s, >= 0; 0 disables the rule
-  double min_progress_m = 0.05;  ///< m, >= 0
-  template <class V>
-  void visit(V& v) {
-    v("window", window_s, at_least(0, "s"));
-    v("min_progress", min_progress_m, at_least(0, "m"));
-  }
-};
 
 /// When the walker has fallen (checked after every step). A flight phase (no foot on the ground)
 /// is always a fall (Section 2.4); a diverged state is a fall too (never a crash).
@@ -105,17 +79,19 @@ constexpr auto enum_names(SimdMode) {
   return std::array{std::pair{SimdMode::auto_select, "auto"}, std::pair{SimdMode::off, "off"}};
 }
 
-/// Everything about a trial except the controller and the terrain seed.
-struct TrialConfig {
+/// Everything about a trial except the controller and the terrain seed: the shared rules
+/// (rules.hpp: terrain, torque_budget, time_cap, stall; 2D defaults paper2d and 3000 N m s, the
+/// paper's LPD budget; 1000 for FIL, Section 2.7.3) and the 2D walker's own keys.
+struct TrialConfig : TrialRules {
+  TrialConfig() {
+    terrain.preset = "paper2d";
+    torque_budget_Nms = 3000;
+  }
   model2d::Human2dParams model;      ///< Tables 1 and 2 by default
-  TrialTerrainConfig terrain;
-  double torque_budget_Nms = 3000;   ///< C_tau, N m s, > 0: 3000 for LPD, 1000 for FIL (2.7.3)
-  double time_cap_s = 60;            ///< s, > 0: a walker that never spends its budget ends here
   /// J, >= 0: also end the trial once the actuators' positive work reaches this (0: off). Not in
   /// the paper; a diagnostic that makes fitness the distance per unit of positive work, i.e. the
   /// inverse of C_mt (docs/REPRODUCTION.md, experiment E6)
   double work_budget_J = 0;
-  StallConfig stall;
   bool joint_limits = true;          ///< the Table 2 soft limits
   model2d::IntegratorConfig integrator;  ///< semi-implicit Euler, 0.2 ms, implicit damping
   FallConfig fall;
@@ -125,11 +101,7 @@ struct TrialConfig {
   template <class V>
   void visit(V& v) {
     v("model", model);
-    v("terrain", terrain);
-    v("torque_budget", torque_budget_Nms, above(0, "N m s"));
-    v("time_cap", time_cap_s, above(0, "s"));
-    v("work_budget", work_budget_J, at_least(0, "J"));
-    v("stall", stall);
+    visit_rules(v, [&](V& w) { w("work_budget", work_budget_J, at_least(0, "J")); });
     v("joint_limits", joint_limits);
     v("integrator", integrator);
     v("fall", fall);

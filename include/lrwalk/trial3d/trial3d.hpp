@@ -96,34 +96,21 @@ struct Start3dConfig {
   }
 };
 
-/// The ground of a 3D trial: a heightfield preset (terrain/<name>.yaml with kind: heightfield,
-/// e.g. slightly_rough, rough_max, tournament_3d), generated anew for every trial.
-struct Terrain3dConfig {
-  std::string preset = "slightly_rough";
-  std::optional<double> length_m;  ///< overrides the preset's length, m, > 0
-  template <class V>
-  void visit(V& v) {
-    v("preset", preset);
-    v("length", length_m, above(0, "m"));
+/// Everything about a 3D trial except the controller and the terrain seed: the shared rules
+/// (trial/rules.hpp: terrain, torque_budget, time_cap, stall; 3D defaults slightly_rough and
+/// 1000 N m s, Section 2.7.3's budget of the 3D runs) and the 3D walker's own keys.
+struct Trial3dConfig : trial::TrialRules {
+  Trial3dConfig() {
+    terrain.preset = "slightly_rough";
+    torque_budget_Nms = 1000;
   }
-};
-
-/// Everything about a 3D trial except the controller and the terrain seed.
-struct Trial3dConfig {
   model3d::FlameParams model;       ///< configs/models/flame.yaml by default
-  Terrain3dConfig terrain;
-  double torque_budget_Nms = 1000;  ///< C_tau, N m s (Section 2.7.3: 1000 for the 3D runs)
-  double time_cap_s = 60;           ///< s
-  trial::StallConfig stall;
   Fall3dConfig fall;
   Start3dConfig start;
   template <class V>
   void visit(V& v) {
     v("model", model);
-    v("terrain", terrain);
-    v("torque_budget", torque_budget_Nms, above(0, "N m s"));
-    v("time_cap", time_cap_s, above(0, "s"));
-    v("stall", stall);
+    visit_rules(v);
     v("fall", fall);
     v("start", start);
   }
