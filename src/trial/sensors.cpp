@@ -12,14 +12,12 @@ const control::ChannelLayout& sensor_layout() {
   static const control::ChannelLayout layout = [] {
     control::ChannelLayout l;
     l.model = "2d";
-    l.inputs = {"phi_b",   "phi_t_st",  "phi_il",   "phi_k_st",  "phi_k_sw",  "phi_a_st",
-                "phi_a_sw", "dphi_b",   "dphi_t_st", "dphi_il",  "dphi_k_st", "dphi_k_sw",
-                "dphi_a_st", "dphi_a_sw", "DS",      "bias"};
-    l.networks = {"upper_body", "inter_leg", "stance_knee", "swing_knee", "stance_ankle",
-                  "swing_ankle"};
-    l.local_angle = {kPhiB, kPhiIl, kPhiKSt, kPhiKSw, kPhiASt, kPhiASw};
-    l.local_rate = {kDPhiB, kDPhiIl, kDPhiKSt, kDPhiKSw, kDPhiASt, kDPhiASw};
-    l.drive_sign = {-1, +1, +1, +1, +1, +1};
+    l.inputs.assign(kSagittalInputNames.begin(), kSagittalInputNames.end());
+    l.inputs.insert(l.inputs.end(), {"DS", "bias"});
+    l.networks.assign(kSagittalNetworkNames.begin(), kSagittalNetworkNames.end());
+    l.local_angle.assign(kSagittalLocalAngle.begin(), kSagittalLocalAngle.end());
+    l.local_rate.assign(kSagittalLocalRate.begin(), kSagittalLocalRate.end());
+    l.drive_sign.assign(kSagittalDriveSign.begin(), kSagittalDriveSign.end());
     l.bias = kBias;
     l.double_stance = kDoubleStance;
     l.isolated = {{kUpperBody, kInterLeg}};
@@ -46,22 +44,21 @@ FootContacts foot_contacts(const Model2d& model, const Vec9& q,
 }
 
 void sense(const Vec9& q, const Vec9& qd, const control::Roles& roles, std::span<double> raw) {
-  const int st = kHipL + 3 * static_cast<int>(roles.stance);
-  const int sw = kHipL + 3 * static_cast<int>(roles.swing());
-  raw[kPhiB] = q[kTorso];
-  raw[kPhiTSt] = q[kTorso] + q[st];  // Eq. 1
-  raw[kPhiIl] = q[sw] - q[st];       // Eq. 2
-  raw[kPhiKSt] = q[st + 1];
-  raw[kPhiKSw] = q[sw + 1];
-  raw[kPhiASt] = q[st + 2];
-  raw[kPhiASw] = q[sw + 2];
-  raw[kDPhiB] = qd[kTorso];
-  raw[kDPhiTSt] = qd[kTorso] + qd[st];
-  raw[kDPhiIl] = qd[sw] - qd[st];
-  raw[kDPhiKSt] = qd[st + 1];
-  raw[kDPhiKSw] = qd[sw + 1];
-  raw[kDPhiASt] = qd[st + 2];
-  raw[kDPhiASw] = qd[sw + 2];
+  SagittalAngles a;
+  a.torso = q[kTorso];
+  a.torso_rate = qd[kTorso];
+  for (int leg = 0; leg < 2; ++leg) {
+    const int j = kHipL + 3 * leg;
+    a.thigh[leg] = q[kTorso] + q[j];  // Eq. 1
+    a.thigh_rate[leg] = qd[kTorso] + qd[j];
+    a.inter_leg[leg] = q[j];  // Eq. 2: phi_il = q_hip_sw - q_hip_st
+    a.inter_leg_rate[leg] = qd[j];
+    a.knee[leg] = q[j + 1];
+    a.knee_rate[leg] = qd[j + 1];
+    a.ankle[leg] = q[j + 2];
+    a.ankle_rate[leg] = qd[j + 2];
+  }
+  sense_sagittal(a, roles, raw);
   raw[kDoubleStance] = roles.double_stance ? 1.0 : 0.0;
   raw[kBias] = 1.0;
 }

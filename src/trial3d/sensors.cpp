@@ -2,13 +2,15 @@
 
 #include <stdexcept>
 
+#include "lrwalk/trial/sagittal.hpp"
 #include "lrwalk/trial/sensors.hpp"
 
 namespace lrwalk::trial3d {
 
-// The 3D layout starts with the 2D layout's 14 sagittal channels, in the same order, and its
-// first six networks are the 2D six: one set of names and one sensing order for both walkers
-// (sil3d_mask and the 2D -> 3D genotype bootstrap rely on it).
+// The 3D layout starts with the 14 sagittal channels of trial/sagittal.hpp, in the same order,
+// then the lateral channels, and its first six networks are the sagittal six: one set of names
+// and one sensing rule for both walkers (sil3d_mask and the 2D -> 3D genotype bootstrap rely on
+// it; the 2D layout is the same prefix, trial/sensors.hpp).
 static_assert(static_cast<int>(kPhiB) == static_cast<int>(trial::kPhiB));
 static_assert(static_cast<int>(kPhiTSt) == static_cast<int>(trial::kPhiTSt));
 static_assert(static_cast<int>(kPhiIl) == static_cast<int>(trial::kPhiIl));
@@ -23,27 +25,33 @@ static_assert(static_cast<int>(kDPhiKSt) == static_cast<int>(trial::kDPhiKSt));
 static_assert(static_cast<int>(kDPhiKSw) == static_cast<int>(trial::kDPhiKSw));
 static_assert(static_cast<int>(kDPhiASt) == static_cast<int>(trial::kDPhiASt));
 static_assert(static_cast<int>(kDPhiASw) == static_cast<int>(trial::kDPhiASw));
+static_assert(static_cast<int>(kPhiRoll) == static_cast<int>(trial::kNumSagittalInputs),
+              "the lateral channels follow the sagittal ones");
 static_assert(static_cast<int>(kUpperBody) == static_cast<int>(trial::kUpperBody));
 static_assert(static_cast<int>(kInterLeg) == static_cast<int>(trial::kInterLeg));
 static_assert(static_cast<int>(kStanceKnee) == static_cast<int>(trial::kStanceKnee));
 static_assert(static_cast<int>(kSwingKnee) == static_cast<int>(trial::kSwingKnee));
 static_assert(static_cast<int>(kStanceAnkle) == static_cast<int>(trial::kStanceAnkle));
 static_assert(static_cast<int>(kSwingAnkle) == static_cast<int>(trial::kSwingAnkle));
+static_assert(static_cast<int>(kHipAdduction) == static_cast<int>(trial::kNumSagittalNetworks),
+              "the hip adduction network follows the sagittal ones");
 
 const control::ChannelLayout& sensor_layout() {
   static const control::ChannelLayout layout = [] {
     control::ChannelLayout l;
     l.model = "3d";
-    l.inputs = {"phi_b",     "phi_t_st",  "phi_il",    "phi_k_st",   "phi_k_sw",   "phi_a_st",
-                "phi_a_sw",  "dphi_b",    "dphi_t_st", "dphi_il",    "dphi_k_st",  "dphi_k_sw",
-                "dphi_a_st", "dphi_a_sw", "phi_roll",  "phi_yaw",    "phi_add",    "phi_ar_st",
-                "phi_ar_sw", "dphi_roll", "dphi_yaw",  "dphi_add",   "dphi_ar_st", "dphi_ar_sw",
-                "DS",        "bias"};
-    l.networks = {"upper_body",   "inter_leg",   "stance_knee", "swing_knee",
-                  "stance_ankle", "swing_ankle", "hip_adduction"};
-    l.local_angle = {kPhiB, kPhiIl, kPhiKSt, kPhiKSw, kPhiASt, kPhiASw, kPhiAdd};
-    l.local_rate = {kDPhiB, kDPhiIl, kDPhiKSt, kDPhiKSw, kDPhiASt, kDPhiASw, kDPhiAdd};
-    l.drive_sign = {-1, +1, +1, +1, +1, +1, +1};
+    l.inputs.assign(trial::kSagittalInputNames.begin(), trial::kSagittalInputNames.end());
+    l.inputs.insert(l.inputs.end(),
+                    {"phi_roll", "phi_yaw", "phi_add", "phi_ar_st", "phi_ar_sw", "dphi_roll",
+                     "dphi_yaw", "dphi_add", "dphi_ar_st", "dphi_ar_sw", "DS", "bias"});
+    l.networks.assign(trial::kSagittalNetworkNames.begin(), trial::kSagittalNetworkNames.end());
+    l.networks.push_back("hip_adduction");
+    l.local_angle.assign(trial::kSagittalLocalAngle.begin(), trial::kSagittalLocalAngle.end());
+    l.local_angle.push_back(kPhiAdd);
+    l.local_rate.assign(trial::kSagittalLocalRate.begin(), trial::kSagittalLocalRate.end());
+    l.local_rate.push_back(kDPhiAdd);
+    l.drive_sign.assign(trial::kSagittalDriveSign.begin(), trial::kSagittalDriveSign.end());
+    l.drive_sign.push_back(+1);
     l.bias = kBias;
     l.double_stance = kDoubleStance;
     l.isolated = {{kUpperBody, kInterLeg}};
@@ -55,21 +63,13 @@ const control::ChannelLayout& sensor_layout() {
 void sense(const model3d::Readout& r, const control::Roles& roles, std::span<double> raw) {
   const int st = static_cast<int>(roles.stance), sw = static_cast<int>(roles.swing());
   const double s = side_sign(roles);
-  // sagittal channels exactly as in 2D (trial/sensors.hpp)
-  raw[kPhiB] = r.torso_pitch;
-  raw[kPhiTSt] = r.thigh_pitch[st];               // Eq. 1
-  raw[kPhiIl] = r.thigh_pitch[sw] - r.thigh_pitch[st];  // Eq. 2
-  raw[kPhiKSt] = r.knee[st];
-  raw[kPhiKSw] = r.knee[sw];
-  raw[kPhiASt] = r.ankle[st];
-  raw[kPhiASw] = r.ankle[sw];
-  raw[kDPhiB] = r.torso_pitch_rate;
-  raw[kDPhiTSt] = r.thigh_pitch_rate[st];
-  raw[kDPhiIl] = r.thigh_pitch_rate[sw] - r.thigh_pitch_rate[st];
-  raw[kDPhiKSt] = r.knee_rate[st];
-  raw[kDPhiKSw] = r.knee_rate[sw];
-  raw[kDPhiASt] = r.ankle_rate[st];
-  raw[kDPhiASw] = r.ankle_rate[sw];
+  // sagittal channels by the 2D walker's rule (trial/sagittal.hpp)
+  const trial::SagittalAngles a{r.torso_pitch,      r.torso_pitch_rate,
+                                r.thigh_pitch,      r.thigh_pitch_rate,  // Eq. 1
+                                r.thigh_pitch,      r.thigh_pitch_rate,  // Eq. 2: sw - st pitch
+                                r.knee,             r.knee_rate,
+                                r.ankle,            r.ankle_rate};
+  trial::sense_sagittal(a, roles, raw);
   // lateral channels on the stance side (Section 4.2's flip, extended to every lateral channel)
   raw[kPhiRoll] = s * r.torso_roll;
   raw[kPhiYaw] = s * r.torso_yaw;

@@ -1,12 +1,12 @@
-// What the 2D trial publishes to the controller for the 2D walker (the binding of model2d to
-// control; the model itself knows no controller). What the 2D walker publishes to the controller: its 16 sensor channels and 6 networks
-// (Section 2.4), the raw sensor values of a state given the stance/swing roles, and the map from
-// role-ordered network outputs back to the physical joints.
+// What the 2D walker publishes to the controller (the binding of model2d to control; the model
+// itself knows no controller): its 16 sensor channels and 6 networks (Section 2.4), the raw
+// sensor values of a state given the stance/swing roles, and the map from role-ordered network
+// outputs back to the physical joints.
 //
-// Channels in our sign convention (docs/MODEL2D.md): phi_b = torso absolute angle q_torso;
-// phi_t_st = stance thigh angle to gravity = q_torso + q_hip_st (Eq. 1); phi_il = q_hip_sw -
-// q_hip_st = swing thigh minus stance thigh (Eq. 2); phi_k_*, phi_a_* the relative knee and ankle
-// angles; d* their rates; DS the double-stance flag; bias = 1.
+// Channels in our sign convention (docs/MODEL2D.md): the sagittal channels of sagittal.hpp with
+// phi_b = q_torso, phi_t_st = q_torso + q_hip_st (Eq. 1), phi_il = q_hip_sw - q_hip_st (Eq. 2),
+// phi_k_*, phi_a_* the relative knee and ankle angles, d* their rates; DS the double-stance
+// flag; bias = 1.
 #pragma once
 
 #include <span>
@@ -14,20 +14,15 @@
 #include "lrwalk/control/layout.hpp"
 #include "lrwalk/control/roles.hpp"
 #include "lrwalk/model2d/dynamics.hpp"
+#include "lrwalk/trial/sagittal.hpp"
 
 namespace lrwalk::trial {
 
-/// Input channel indices of the 2D layout.
-enum Input2d : int {
-  kPhiB = 0, kPhiTSt, kPhiIl, kPhiKSt, kPhiKSw, kPhiASt, kPhiASw,
-  kDPhiB, kDPhiTSt, kDPhiIl, kDPhiKSt, kDPhiKSw, kDPhiASt, kDPhiASw,
-  kDoubleStance, kBias, kNumInputs2d
-};
-/// Network indices (Appendix B): 1 upper body, 2 inter-leg, 3/4 stance/swing knee, 5/6
-/// stance/swing ankle.
-enum Network2d : int {
-  kUpperBody = 0, kInterLeg, kStanceKnee, kSwingKnee, kStanceAnkle, kSwingAnkle, kNumNetworks2d
-};
+/// Input channel indices of the 2D layout: the 14 sagittal channels (sagittal.hpp: kPhiB ...
+/// kDPhiASw), then DS and bias.
+enum Input2d : int { kDoubleStance = kNumSagittalInputs, kBias, kNumInputs2d };
+/// The 2D networks are the six sagittal networks (sagittal.hpp: kUpperBody ... kSwingAnkle).
+inline constexpr int kNumNetworks2d = kNumSagittalNetworks;
 
 /// The 2D channel layout (names as in the paper's Table 3).
 const control::ChannelLayout& sensor_layout();
