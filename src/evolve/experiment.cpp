@@ -48,189 +48,271 @@ std::vector<Genotype> first_population(const ExperimentConfig& cfg, const RunSta
   return population;
 }
 
+// One session of a run (a start, or a resume up to the end or a stop), cut into its steps:
+// open the run directory, begin a stage, run a generation (prune, evaluate, record, keep the
+// elite, breed, checkpoint, report), end a stage (the tournament). The order of the steps' writes
+// is the run directory's contract (run_directory.hpp): a resume continues byte for byte.
+class RunSession {
+ public:
+  RunSession(const ExperimentConfig& cfg, std::uint64_t seed, const std::string& run_dir,
+             parallel::Evaluator& ev, const Progress& progress, const std::atomic<bool>* stop)
+      : cfg_(cfg), seed_(seed), run_dir_(run_dir), dir_(run_dir), ev_(ev), progress_(progress),
+        stop_(stop) {}
+
+  // the whole session: true when the run is complete, false when the stop flag ended it
+  bool run(bool resume) {
+    if (!open(resume)) return true;
+    for (; s_.stage < num_stages(); ++s_.stage) {
+      const StageConfig& st = cfg_.stages[static_cast<std::size_t>(s_.stage)];
+      const int evolution_terrain = stage_terrain_index(cfg_, s_.stage, false);
+      begin_stage(st);
+      bool stage_over = s_.stage_generation >= st.generations;
+      while (!stage_over) {
+        stage_over = run_generation(st, evolution_terrain);
+        if (stopped() && !stage_over) {
+          save();
+          say_stopped();
+          return false;
+        }
+      }
+      end_stage(st);
+      if (stopped() && s_.stage + 1 < num_stages()) {
+        say_stopped();
+        return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  int num_stages() const { return static_cast<int>(cfg_.stages.size()); }
+  void say(const std::string& m) const {
+    if (progress_.message) progress_.message(m);
+  }
+  void say_stopped() const { say("stopped; resume with: lrwalk evolve --resume " + run_dir_); }
+  bool stopped() const { return stop_ && stop_->load(); }
+  void save() { dir_.write_checkpoint(s_, hashes_); }
+
+  // starts the run directory, or reads it back for a resume (the state, the results of the
+  // stages done, the files cut back to the checkpoint); false when nothing is left to run
+  bool open(bool resume) {
+    const std::string config_text = write_config(cfg_);
+    if (resume) {
+      std::tie(s_, hashes_) = dir_.read_checkpoint(cfg_, config_text, seed_);
+      dir_.remove_stale_temporaries([&](const std::string& m) { say(m); });
+      if (s_.stage >= num_stages()) {
+        say("run in " + run_dir_ + " is already complete; nothing to resume");
+        return false;
+      }
+      read_done_stages();
+      dir_.cut_back_to(s_, cfg_);
+      say("resuming at stage '" + cfg_.stages[static_cast<std::size_t>(s_.stage)].name +
+          "', generation " + std::to_string(s_.stage_generation));
+    } else {
+      hashes_ = dir_.start(config_text, seed_);
+    }
+    s_.run_seed = seed_;
+    t_run_ = std::chrono::steady_clock::now();
+    return true;
+  }
+
+  // winners of stages completed before a resume are in the state, their final figures (for
+  // summary.yaml) in their final_<stage>.csv
+  void read_done_stages() {
+    for (int k = 0; k < s_.stage; ++k) {
+      const StageConfig& st = cfg_.stages[static_cast<std::size_t>(k)];
+      StageResult r;
+      r.name = st.name;
+      r.winner = s_.winners.at(r.name);
+      if (const auto it = s_.winner_means.find(r.name); it != s_.winner_means.end())
+        r.winner_tournament_mean = it->second;
+      if (st.tournament.final_terrains > 0)
+        r.final_outcomes = dir_.read_final(r.name, st.tournament.final_terrains, seed_);
+      results_.push_back(std::move(r));
+    }
+  }
+
+  // the first population of a stage not begun yet (carry: the population bred at the end of the
+  // previous stage goes on), and the stage's announcement
+  void begin_stage(const StageConfig& st) {
+    if (!s_.stage_started) {
+      if (st.init != StageInit::carry) s_.population = first_population(cfg_, s_, seed_);
+      s_.stage_started = true;
+      s_.stage_generation = 0;
+      s_.elites.clear();
+      s_.elite_generation.clear();
+      s_.elite_fitness.clear();
+      save();
+    }
+    say("stage '" + st.name + "' (" + std::to_string(st.generations) + " generations" +
+        (st.prune ? " at most, pruning" : "") +
+        (st.init == StageInit::carry ? ", masks carried over" : ", mask " + st.mask) +
+        ", C_tau " + fmt(st.torque_budget_Nms) + " N m s)");
+  }
+
+  // one generation; true when it ends the stage's evolution
+  bool run_generation(const StageConfig& st, int evolution_terrain) {
+    const auto t0 = std::chrono::steady_clock::now();
+    prune_population(st);
+    const std::vector<TrialOutcome> out = evaluate_population(st, evolution_terrain);
+    std::vector<double> fit(out.size());
+    for (std::size_t i = 0; i < out.size(); ++i) fit[i] = out[i].fitness_m;
+    const int best = rank_by_fitness(fit)[0];
+    GenerationRecord rec = generation_record(st, out, fit, best);
+    keep_elite(st, best, fit[best]);
+    if (st.prune) dir_.append_pruning(rec, s_.population[static_cast<std::size_t>(best)]);
+    ++s_.stage_generation;
+    ++s_.generation;
+    bool stage_over = s_.stage_generation >= st.generations;
+    if (pruning_stops(st)) stage_over = true;
+    // breed the next population (it continues into a carried stage)
+    s_.population = next_generation(s_.population, fit, st.strategy, seed_,
+                                    static_cast<std::uint64_t>(s_.generation - 1));
+    rec.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    dir_.append_generation(rec);
+    ++s_.generation_rows;
+    ++gens_this_session_;
+    if (stage_over) s_.stage_generation = st.generations;  // marks the stage's evolution done
+    if (stage_over || s_.generation % cfg_.checkpoint_every == 0) save();
+    report(st, rec, out.size());
+    return stage_over;
+  }
+
+  // pruning: every `every`-th generation, one link off each member but the elite
+  void prune_population(const StageConfig& st) {
+    if (!st.prune || s_.stage_generation % st.prune->every != 0) return;
+    for (std::size_t i = st.strategy.elitism ? 1 : 0; i < s_.population.size(); ++i) {
+      Rng rng(StreamPurpose::pruning, {seed_, static_cast<std::uint64_t>(s_.generation), i});
+      prune_one(s_.population[i], rng);
+    }
+  }
+
+  // each member on a fresh terrain of its own
+  std::vector<TrialOutcome> evaluate_population(const StageConfig& st, int evolution_terrain) {
+    const Ground ground{evolution_terrain, st.roughness_at(s_.stage_generation)};
+    std::vector<trial::EvalTask> tasks(s_.population.size());
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+      tasks[i] = stage_task(st, s_.population[i], trial::TerrainKind::evolution, seed_,
+                            static_cast<std::uint64_t>(s_.generation), i, ground);
+    std::vector<TrialOutcome> out(tasks.size());
+    ev_.evaluate(tasks, out);
+    s_.evaluations += static_cast<long long>(tasks.size());
+    return out;
+  }
+
+  // the generation's row of generations.csv (all but its wall time)
+  GenerationRecord generation_record(const StageConfig& st, const std::vector<TrialOutcome>& out,
+                                     const std::vector<double>& fit, int best) const {
+    double conn = 0;
+    int falls = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      falls += out[i].fell;
+      conn += s_.population[i].mask.count();
+    }
+    const MeanSd fitness = mean_sd(fit);
+    GenerationRecord rec;
+    rec.generation = s_.generation;
+    rec.stage = st.name;
+    rec.stage_generation = s_.stage_generation;
+    rec.max_fitness = fit[static_cast<std::size_t>(best)];
+    rec.mean_fitness = fitness.mean;
+    rec.sd_fitness = fitness.sd;
+    rec.fall_pct = 100.0 * falls / static_cast<double>(fit.size());
+    rec.evaluations = s_.evaluations;
+    rec.elite_connections = s_.population[static_cast<std::size_t>(best)].mask.count();
+    rec.mean_connections = conn / static_cast<double>(fit.size());
+    return rec;
+  }
+
+  // the generation's best for the tournament (the last tournament.elites of them) and the
+  // pruning rule (all of the stage's)
+  void keep_elite(const StageConfig& st, int best, double fitness) {
+    s_.elite_fitness.push_back(fitness);
+    s_.elites.push_back(s_.population[static_cast<std::size_t>(best)]);
+    s_.elite_generation.push_back(s_.generation);
+    if (static_cast<int>(s_.elites.size()) > st.tournament.elites) {
+      s_.elites.erase(s_.elites.begin());
+      s_.elite_generation.erase(s_.elite_generation.begin());
+    }
+  }
+
+  // the stop rule of a pruning stage: the median of the recent elites fell below stop_ratio
+  // times that of the previous stage's
+  bool pruning_stops(const StageConfig& st) const {
+    if (!st.prune || static_cast<int>(s_.elite_fitness.size()) < st.prune->recent) return false;
+    const std::vector<double> recent(s_.elite_fitness.end() - st.prune->recent,
+                                     s_.elite_fitness.end());
+    if (!pruning_should_stop(recent, s_.previous_elite_fitness, st.prune->stop_ratio))
+      return false;
+    say("pruning stopped at stage generation " + std::to_string(s_.stage_generation) +
+        ": median of the last " + std::to_string(st.prune->recent) + " elites " +
+        fmt(median(recent)) + " m < " + fmt(st.prune->stop_ratio) + " x " +
+        fmt(median(s_.previous_elite_fitness)) + " m");
+    return true;
+  }
+
+  // the progress line: evaluations per second and the time left at this session's pace
+  void report(const StageConfig& st, const GenerationRecord& rec, std::size_t tasks) const {
+    if (!progress_.generation) return;
+    const double el =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run_).count();
+    long long left = st.generations - s_.stage_generation;
+    for (std::size_t k = static_cast<std::size_t>(s_.stage) + 1; k < cfg_.stages.size(); ++k)
+      left += cfg_.stages[k].generations;
+    const double per_gen = el / static_cast<double>(gens_this_session_);
+    progress_.generation(rec, static_cast<double>(tasks) / rec.wall_s,
+                         per_gen * static_cast<double>(left));
+  }
+
+  // the stage's winner: the pruning reference for a stage that follows, the tournament, the
+  // summary, and a checkpoint that points at the next stage
+  void end_stage(const StageConfig& st) {
+    // the pruning reference: the elites of this stage's last `reference` generations, for a
+    // pruning stage that follows (50, the paper's window, otherwise)
+    const bool next_prunes = s_.stage + 1 < num_stages() &&
+                             cfg_.stages[static_cast<std::size_t>(s_.stage) + 1].prune.has_value();
+    const long window = std::min<long>(
+        static_cast<long>(s_.elite_fitness.size()),
+        next_prunes ? cfg_.stages[static_cast<std::size_t>(s_.stage) + 1].prune->reference : 50);
+    s_.previous_elite_fitness.assign(s_.elite_fitness.end() - window, s_.elite_fitness.end());
+    say("tournament of stage '" + st.name + "': " + std::to_string(s_.elites.size()) +
+        " elites on " + std::to_string(st.tournament.terrains) + " terrains, winner on " +
+        std::to_string(st.tournament.final_terrains));
+    const Elites elites{s_.elites, s_.elite_generation};
+    dir_.write_elites(st.name, elites);
+    StageResult r = run_tournament(elites, cfg_, s_.stage, seed_, st.tournament.terrains,
+                                   st.tournament.final_terrains, ev_, dir_, "");
+    s_.winners[st.name] = r.winner;
+    s_.winner_means[st.name] = r.winner_tournament_mean;
+    results_.push_back(std::move(r));
+    dir_.write_summary(results_, seed_);
+    s_.stage_started = false;
+    // the state now points at the next stage
+    ++s_.stage;
+    save();
+    --s_.stage;
+  }
+
+  const ExperimentConfig& cfg_;
+  const std::uint64_t seed_;
+  const std::string run_dir_;
+  const RunDirectory dir_;
+  parallel::Evaluator& ev_;
+  const Progress& progress_;
+  const std::atomic<bool>* stop_;
+  RunState s_;
+  ConfigHashes hashes_;
+  std::vector<StageResult> results_;
+  std::chrono::steady_clock::time_point t_run_;
+  long long gens_this_session_ = 0;
+};
+
 }  // namespace
 
 bool run_experiment(const ExperimentConfig& cfg, std::uint64_t seed, const std::string& run_dir,
                     parallel::Evaluator& ev, bool resume, const Progress& progress,
                     const std::atomic<bool>* stop) {
-  const RunDirectory dir(run_dir);
-  const std::string config_text = write_config(cfg);
-  auto say = [&](const std::string& m) {
-    if (progress.message) progress.message(m);
-  };
-
-  ConfigHashes hashes;
-  RunState s;
-  std::vector<StageResult> results;
-  if (resume) {
-    std::tie(s, hashes) = dir.read_checkpoint(cfg, config_text, seed);
-    dir.remove_stale_temporaries(say);
-    if (s.stage >= static_cast<int>(cfg.stages.size())) {
-      say("run in " + run_dir + " is already complete; nothing to resume");
-      return true;
-    }
-    // winners of stages completed before a resume are in the state, their final figures (for
-    // summary.yaml) in their final_<stage>.csv
-    for (int k = 0; k < s.stage; ++k) {
-      const StageConfig& st = cfg.stages[static_cast<std::size_t>(k)];
-      StageResult r;
-      r.name = st.name;
-      r.winner = s.winners.at(r.name);
-      if (const auto it = s.winner_means.find(r.name); it != s.winner_means.end())
-        r.winner_tournament_mean = it->second;
-      if (st.tournament.final_terrains > 0)
-        r.final_outcomes = dir.read_final(r.name, st.tournament.final_terrains, seed);
-      results.push_back(std::move(r));
-    }
-    dir.cut_back_to(s, cfg);
-    say("resuming at stage '" + cfg.stages[s.stage].name + "', generation " +
-        std::to_string(s.stage_generation));
-  } else {
-    hashes = dir.start(config_text, seed);
-  }
-  s.run_seed = seed;
-  auto save = [&]() { dir.write_checkpoint(s, hashes); };
-
-  const auto t_run = std::chrono::steady_clock::now();
-  long long gens_this_session = 0;
-
-  for (; s.stage < static_cast<int>(cfg.stages.size()); ++s.stage) {
-    const StageConfig& st = cfg.stages[s.stage];
-    const int evolution_terrain = stage_terrain_index(cfg, s.stage, false);
-    // first population of the stage
-    if (!s.stage_started) {
-      // carry: the population bred at the end of the previous stage goes on
-      if (st.init != StageInit::carry) s.population = first_population(cfg, s, seed);
-      s.stage_started = true;
-      s.stage_generation = 0;
-      s.elites.clear();
-      s.elite_generation.clear();
-      s.elite_fitness.clear();
-      save();
-    }
-    say("stage '" + st.name + "' (" + std::to_string(st.generations) + " generations" +
-        (st.prune ? " at most, pruning" : "") +
-        (st.init == StageInit::carry ? ", masks carried over" : ", mask " + st.mask) + ", C_tau " +
-        fmt(st.torque_budget_Nms) + " N m s)");
-
-    bool stage_over = s.stage_generation >= st.generations;
-    while (!stage_over) {
-      const auto t0 = std::chrono::steady_clock::now();
-      // pruning: every `every`-th generation, one link off each member but the elite
-      if (st.prune && s.stage_generation % st.prune->every == 0)
-        for (std::size_t i = st.strategy.elitism ? 1 : 0; i < s.population.size(); ++i) {
-          Rng rng(StreamPurpose::pruning, {seed, static_cast<std::uint64_t>(s.generation), i});
-          prune_one(s.population[i], rng);
-        }
-      // evaluate: each member on a fresh terrain of its own
-      const Ground ground{evolution_terrain, st.roughness_at(s.stage_generation)};
-      std::vector<trial::EvalTask> tasks(s.population.size());
-      for (std::size_t i = 0; i < tasks.size(); ++i)
-        tasks[i] = stage_task(st, s.population[i], trial::TerrainKind::evolution, seed,
-                              static_cast<std::uint64_t>(s.generation), i, ground);
-      std::vector<TrialOutcome> out(tasks.size());
-      ev.evaluate(tasks, out);
-      s.evaluations += static_cast<long long>(tasks.size());
-
-      // statistics of the generation
-      std::vector<double> fit(out.size());
-      double conn = 0;
-      int falls = 0;
-      for (std::size_t i = 0; i < out.size(); ++i) {
-        fit[i] = out[i].fitness_m;
-        falls += out[i].fell;
-        conn += s.population[i].mask.count();
-      }
-      const MeanSd fitness = mean_sd(fit);
-      const int best = rank_by_fitness(fit)[0];
-      GenerationRecord rec;
-      rec.generation = s.generation;
-      rec.stage = st.name;
-      rec.stage_generation = s.stage_generation;
-      rec.max_fitness = fit[best];
-      rec.mean_fitness = fitness.mean;
-      rec.sd_fitness = fitness.sd;
-      rec.fall_pct = 100.0 * falls / static_cast<double>(fit.size());
-      rec.evaluations = s.evaluations;
-      rec.elite_connections = s.population[best].mask.count();
-      rec.mean_connections = conn / static_cast<double>(fit.size());
-
-      // elites for the tournament and the pruning rule
-      s.elite_fitness.push_back(fit[best]);
-      s.elites.push_back(s.population[best]);
-      s.elite_generation.push_back(s.generation);
-      if (static_cast<int>(s.elites.size()) > st.tournament.elites) {
-        s.elites.erase(s.elites.begin());
-        s.elite_generation.erase(s.elite_generation.begin());
-      }
-      if (st.prune) dir.append_pruning(rec, s.population[best]);
-      ++s.stage_generation;
-      ++s.generation;
-      stage_over = s.stage_generation >= st.generations;
-      if (st.prune && static_cast<int>(s.elite_fitness.size()) >= st.prune->recent) {
-        const std::vector<double> recent(s.elite_fitness.end() - st.prune->recent,
-                                         s.elite_fitness.end());
-        if (pruning_should_stop(recent, s.previous_elite_fitness, st.prune->stop_ratio)) {
-          stage_over = true;
-          say("pruning stopped at stage generation " + std::to_string(s.stage_generation) +
-              ": median of the last " + std::to_string(st.prune->recent) + " elites " +
-              fmt(median(recent)) + " m < " + fmt(st.prune->stop_ratio) + " x " +
-              fmt(median(s.previous_elite_fitness)) + " m");
-        }
-      }
-      // breed the next population (it continues into a carried stage)
-      s.population = next_generation(s.population, fit, st.strategy, seed,
-                                     static_cast<std::uint64_t>(s.generation - 1));
-      rec.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      dir.append_generation(rec);
-      ++s.generation_rows;
-      ++gens_this_session;
-      if (stage_over) s.stage_generation = st.generations;  // marks the stage's evolution done
-      if (stage_over || s.generation % cfg.checkpoint_every == 0) save();
-      if (progress.generation) {
-        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run).count();
-        long long left = st.generations - s.stage_generation;
-        for (std::size_t k = s.stage + 1; k < cfg.stages.size(); ++k) left += cfg.stages[k].generations;
-        const double per_gen = el / static_cast<double>(gens_this_session);
-        progress.generation(rec, static_cast<double>(tasks.size()) / rec.wall_s,
-                            per_gen * static_cast<double>(left));
-      }
-      if (stop && stop->load() && !stage_over) {
-        save();
-        say("stopped; resume with: lrwalk evolve --resume " + run_dir);
-        return false;
-      }
-    }
-    // the stage's winner
-    // the pruning reference: the elites of this stage's last `reference` generations, for a
-    // pruning stage that follows (50, the paper's window, otherwise)
-    const bool next_prunes = s.stage + 1 < static_cast<int>(cfg.stages.size()) &&
-                             cfg.stages[s.stage + 1].prune.has_value();
-    const long window = std::min<long>(static_cast<long>(s.elite_fitness.size()),
-                                       next_prunes ? cfg.stages[s.stage + 1].prune->reference : 50);
-    s.previous_elite_fitness.assign(s.elite_fitness.end() - window, s.elite_fitness.end());
-    say("tournament of stage '" + st.name + "': " + std::to_string(s.elites.size()) +
-        " elites on " + std::to_string(st.tournament.terrains) + " terrains, winner on " +
-        std::to_string(st.tournament.final_terrains));
-    const Elites elites{s.elites, s.elite_generation};
-    dir.write_elites(st.name, elites);
-    StageResult r = run_tournament(elites, cfg, s.stage, seed, st.tournament.terrains,
-                                   st.tournament.final_terrains, ev, dir, "");
-    s.winners[st.name] = r.winner;
-    s.winner_means[st.name] = r.winner_tournament_mean;
-    results.push_back(std::move(r));
-    dir.write_summary(results, seed);
-    s.stage_started = false;
-    // the state now points at the next stage
-    ++s.stage;
-    save();
-    --s.stage;
-    if (stop && stop->load() && s.stage + 1 < static_cast<int>(cfg.stages.size())) {
-      say("stopped; resume with: lrwalk evolve --resume " + run_dir);
-      return false;
-    }
-  }
-  return true;
+  return RunSession(cfg, seed, run_dir, ev, progress, stop).run(resume);
 }
 
 }  // namespace lrwalk::evolve
