@@ -29,6 +29,7 @@
 #include "lrwalk/core/error.hpp"
 #include "lrwalk/parallel/mpi_liveness.hpp"
 #include "lrwalk/parallel/mpi_signals.hpp"
+#include "lrwalk/parallel/mpi_transport.hpp"
 #include "lrwalk/parallel/work_queue.hpp"
 #endif
 
@@ -95,33 +96,6 @@ int serve_failure(const std::string&, int code) { return code; }
 
 namespace {
 
-// every lrwalk message uses this tag; its first byte says what it is (wire::MessageType)
-constexpr int kTag = 4207;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-// waits are polls with short sleeps: a blocking MPI receive busy-spins a core in Open MPI, which
-// would take it from the threads that evaluate
-void nap() { std::this_thread::sleep_for(std::chrono::microseconds(100)); }
-
-// the sleeps of a long wait: 50 us doubling to 1 ms while nothing happens (a chunk takes
-// milliseconds to seconds, so the pick-up delay stays small against it), back to 50 us after
-// something did
-class Backoff {
- public:
-  void idle() {
-    std::this_thread::sleep_for(std::chrono::microseconds(us_));
-    us_ = std::min(us_ * 2, 1000);
-  }
-  void reset() { us_ = 50; }
-
- private:
-  int us_ = 50;
-};
-
 bool launched_by_mpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"})
     if (std::getenv(v)) return true;
@@ -139,40 +113,6 @@ std::uint64_t input_hash(const SessionSetup& s) {
   std::string text = s.fingerprint + "\nmodel " + s.runner->model() + "\nterrains";
   for (const auto& t : s.runner->terrain_names()) text += " " + t;
   return fnv1a(text);
-}
-
-// sends without blocking on the receiver (a blocking send of a large message would wait for a
-// hung one); false when the message was not taken within timeout_s
-bool send_bytes(int dest, const std::vector<char>& m, double timeout_s) {
-  MPI_Request req;
-  if (MPI_Isend(m.data(), static_cast<int>(m.size()), MPI_BYTE, dest, kTag, MPI_COMM_WORLD,
-                &req) != MPI_SUCCESS)
-    return false;
-  const auto t0 = Clock::now();
-  for (;;) {
-    int done = 0;
-    if (MPI_Test(&req, &done, MPI_STATUS_IGNORE) != MPI_SUCCESS) return false;
-    if (done) return true;
-    if (seconds_since(t0) > timeout_s) {
-      MPI_Cancel(&req);
-      MPI_Request_free(&req);
-      return false;
-    }
-    nap();
-  }
-}
-
-// a waiting message from `source` (or any rank), if there is one
-bool try_receive(int source, std::vector<char>& bytes, int& from) {
-  int flag = 0;
-  MPI_Status st;
-  if (MPI_Iprobe(source, kTag, MPI_COMM_WORLD, &flag, &st) != MPI_SUCCESS || !flag) return false;
-  int n = 0;
-  MPI_Get_count(&st, MPI_BYTE, &n);
-  bytes.resize(static_cast<std::size_t>(n));
-  from = st.MPI_SOURCE;
-  return MPI_Recv(bytes.data(), n, MPI_BYTE, from, kTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE) ==
-         MPI_SUCCESS;
 }
 
 // test hook (tests/python/test_mpi.py), compiled only into builds with the tests
@@ -220,6 +160,77 @@ struct Peer {
   std::string died() const { return name() + " died" + (busy ? " while running " + chunk() : ""); }
 };
 
+// the genotypes of a batch by address: tasks that share one (a tournament, lrwalk eval) send it
+// to each worker once, as the genotype_to_yaml text made when first needed
+class BatchGenotypes {
+ public:
+  explicit BatchGenotypes(std::span<const EvalTask> tasks) : id_of_(tasks.size()) {
+    std::unordered_map<const control::Genotype*, std::uint32_t> ids;
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const auto [it, fresh] =
+          ids.try_emplace(tasks[i].genotype, static_cast<std::uint32_t>(genotypes_.size()));
+      if (fresh) genotypes_.push_back(tasks[i].genotype);
+      id_of_[i] = it->second;
+    }
+    texts_.resize(genotypes_.size());
+  }
+  std::size_t size() const { return genotypes_.size(); }
+  /// The id of task i's genotype (0, 1, ... in order of first use).
+  std::uint32_t id_of(long long task) const { return id_of_[static_cast<std::size_t>(task)]; }
+  const std::string& text(std::uint32_t id) {
+    if (texts_[id].empty()) texts_[id] = control::genotype_to_yaml(*genotypes_[id]);
+    return texts_[id];
+  }
+
+ private:
+  std::vector<const control::Genotype*> genotypes_;
+  std::vector<std::uint32_t> id_of_;
+  std::vector<std::string> texts_;
+};
+
+// rank 0's own share of a batch (unless it only coordinates): a thread that takes chunks from
+// the work queue beside the workers and evaluates them on rank 0's OpenMP threads
+class LocalShare {
+ public:
+  LocalShare(bool on, const TrialRunner& runner, int threads, WorkQueue& queue,
+             std::span<const EvalTask> tasks, std::span<trial::TrialOutcome> out)
+      : done_(!on) {
+    if (!on) return;
+    thread_ = std::thread([&runner, threads, &queue, tasks, out, this] {
+      try {
+        while (!cancel_) {
+          const auto [b, c] = queue.take(threads);
+          if (c == 0) break;
+          const auto ub = static_cast<std::size_t>(b), uc = static_cast<std::size_t>(c);
+          run_tasks_openmp(runner, tasks.subspan(ub, uc), out.subspan(ub, uc), threads);
+          queue.answer(b, c);
+        }
+      } catch (...) {
+        error_ = std::current_exception();
+        failed_ = true;
+      }
+      done_ = true;
+    });
+  }
+  ~LocalShare() { (void)join(); }
+  LocalShare(const LocalShare&) = delete;
+  LocalShare& operator=(const LocalShare&) = delete;
+  bool done() const { return done_; }
+  bool failed() const { return failed_; }
+  /// Takes no more chunks (those under way finish).
+  void cancel() { cancel_ = true; }
+  /// Waits for the thread; the exception a task threw, if any.
+  std::exception_ptr join() {
+    if (thread_.joinable()) thread_.join();
+    return error_;
+  }
+
+ private:
+  std::atomic<bool> done_, failed_{false}, cancel_{false};
+  std::exception_ptr error_;  // read after done_
+  std::thread thread_;
+};
+
 class MpiEvaluator final : public Evaluator {
  public:
   MpiEvaluator(std::shared_ptr<const TrialRunner> runner, int threads, std::vector<Peer> peers,
@@ -243,6 +254,13 @@ class MpiEvaluator final : public Evaluator {
  private:
   [[noreturn]] void fail(const std::string& what) const;
   [[noreturn]] void fail_terminated() const;
+  // the steps of a batch: a chunk to an idle worker (false when the queue has none left), a
+  // worker's answer, the fault checks (a chunk out too long, a worker process gone)
+  bool send_work(Peer& p, WorkQueue& queue, std::span<const EvalTask> tasks,
+                 BatchGenotypes& genotypes);
+  void receive(int from, std::span<const char> bytes, WorkQueue& queue,
+               std::span<trial::TrialOutcome> out, std::string& error);
+  void check_faults(Clock::time_point& last_liveness) const;
 
   std::shared_ptr<const TrialRunner> runner_;
   int threads_;
@@ -281,134 +299,39 @@ void MpiEvaluator::evaluate(std::span<const EvalTask> tasks, std::span<trial::Tr
   const auto n = static_cast<long long>(tasks.size());
   if (n == 0) return;
   ++batch_;
-
-  // genotypes of the batch by address: tasks that share one (a tournament, lrwalk eval) send it
-  // to each worker once
-  std::unordered_map<const control::Genotype*, std::uint32_t> ids;
-  std::vector<const control::Genotype*> genotypes;
-  std::vector<std::uint32_t> genotype_of(static_cast<std::size_t>(n));
-  for (long long i = 0; i < n; ++i) {
-    const auto [it, fresh] =
-        ids.try_emplace(tasks[i].genotype, static_cast<std::uint32_t>(genotypes.size()));
-    if (fresh) genotypes.push_back(tasks[i].genotype);
-    genotype_of[static_cast<std::size_t>(i)] = it->second;
-  }
-  std::vector<std::string> texts(genotypes.size());  // genotype_to_yaml, made when first needed
+  BatchGenotypes genotypes(tasks);
   for (auto& p : peers_) p.has_genotype.assign(genotypes.size(), 0);
-
-  // the work queue: rank 0's own evaluation thread takes from it too
+  // the work queue: the workers' chunks and rank 0's own share come from it
   WorkQueue queue(n, total_threads_, options_.chunk);
+  LocalShare local(options_.rank0_evaluates, *runner_, threads_, queue, tasks, out);
 
-  // rank 0 evaluates chunks on its own threads beside the queue
-  std::atomic<bool> local_done{!options_.rank0_evaluates}, local_failed{false}, cancel{false};
-  std::exception_ptr local_error;  // read after local_done
-  std::thread local;
-  if (options_.rank0_evaluates)
-    local = std::thread([&] {
-      try {
-        while (!cancel) {
-          const auto [b, c] = queue.take(threads_);
-          if (c == 0) break;
-          const auto ub = static_cast<std::size_t>(b), uc = static_cast<std::size_t>(c);
-          run_tasks_openmp(*runner_, tasks.subspan(ub, uc), out.subspan(ub, uc), threads_);
-          queue.answer(b, c);
-        }
-      } catch (...) {
-        local_error = std::current_exception();
-        local_failed = true;
-      }
-      local_done = true;
-    });
-
-  // the workers: hand out chunks, collect outcomes, watch for faults
+  // the polling loop: hand out chunks, collect outcomes, watch for faults
   std::string error;  // a task's error: no more work goes out; the batch fails when all are in
-  const auto send_work = [&](Peer& p) {
-    const auto [b, c] = queue.take(p.threads);
-    if (c == 0) return false;
-    wire::Work w;
-    w.batch = batch_;
-    w.begin = static_cast<std::uint64_t>(b);
-    for (long long i = b; i < b + c; ++i) {
-      const std::uint32_t id = genotype_of[static_cast<std::size_t>(i)];
-      if (!p.has_genotype[id]) {
-        if (texts[id].empty()) texts[id] = control::genotype_to_yaml(*genotypes[id]);
-        w.genotypes.emplace_back(id, texts[id]);
-        p.has_genotype[id] = 1;
-      }
-      w.tasks.push_back(wire::to_wire(tasks[static_cast<std::size_t>(i)], id));
-    }
-    if (!send_bytes(p.rank, wire::encode(w), options_.timeout_s))
-      fail(p.name() + " did not take a chunk of work within " + fmt_s(options_.timeout_s) +
-           " s (--mpi-timeout)");
-    p.busy = true;
-    p.begin = static_cast<std::uint64_t>(b);
-    p.count = static_cast<std::uint64_t>(c);
-    p.since = Clock::now();
-    return true;
-  };
-  const auto receive = [&](int from, std::span<const char> bytes) {
-    Peer* p = nullptr;
-    for (auto& q : peers_)
-      if (q.rank == from) p = &q;
-    if (!p) fail("a message from rank " + std::to_string(from) + ", which is not in the session");
-    const auto type = wire::message_type(bytes);
-    if (type != wire::MessageType::result)
-      fail(p->name() + " sent message type " + std::to_string(static_cast<int>(type)) +
-           " during a batch (protocol error)");
-    wire::Result r = wire::decode_result(bytes);
-    if (!p->busy || r.batch != batch_ || r.begin != p->begin || r.count != p->count)
-      fail(p->name() + " answered trials " + std::to_string(r.begin) + "+" +
-           std::to_string(r.count) + " of batch " + std::to_string(r.batch) +
-           ", which it was not given (protocol error)");
-    p->busy = false;
-    if (!r.ok) {
-      if (error.empty()) error = p->name() + ": " + r.error;
-      return;
-    }
-    if (r.outcomes.size() != r.count)
-      fail(p->name() + " sent " + std::to_string(r.outcomes.size()) + " outcomes for " +
-           std::to_string(r.count) + " trials (protocol error)");
-    // the local thread writes other outcomes of `out`: [begin, begin + count) is this chunk's
-    std::copy(r.outcomes.begin(), r.outcomes.end(), out.begin() + static_cast<long long>(r.begin));
-    queue.answer(static_cast<long long>(r.begin), static_cast<long long>(r.count));
-  };
-
   auto last_liveness = Clock::now();
   std::vector<char> bytes;
   Backoff backoff;
   for (;;) {
     bool progress = false;
     if (sigterm_.raised()) fail_terminated();
-    const bool failed = !error.empty() || local_failed;
-    if (!failed)
+    if (error.empty() && !local.failed())
       for (auto& p : peers_)
-        if (!p.busy && send_work(p)) progress = true;
+        if (!p.busy && send_work(p, queue, tasks, genotypes)) progress = true;
     int from = -1;
-    while (try_receive(MPI_ANY_SOURCE, bytes, from)) {
-      receive(from, bytes);
+    while (try_receive(kAnyRank, bytes, from)) {
+      receive(from, bytes, queue, out, error);
       progress = true;
     }
-    if (!error.empty()) cancel = true;
+    if (!error.empty()) local.cancel();
     const bool any_busy =
         std::any_of(peers_.begin(), peers_.end(), [](const Peer& p) { return p.busy; });
-    const bool queue_empty = queue.all_handed_out();
-    if (!any_busy && local_done && (queue_empty || !error.empty() || local_failed)) break;
-    // faults: a chunk out for too long, a worker process on this host gone
-    for (const auto& p : peers_)
-      if (p.busy && seconds_since(p.since) > options_.timeout_s)
-        fail(p.name() + " has not answered its chunk of " + p.chunk() + " within " +
-             fmt_s(options_.timeout_s) +
-             " s: it hangs or is too slow (raise --mpi-timeout if its chunks take longer)");
-    if (seconds_since(last_liveness) > 0.5) {
-      last_liveness = Clock::now();
-      for (const auto& p : peers_)
-        if (p.same_host && process_gone(p.pid)) fail(p.died());
-    }
+    if (!any_busy && local.done() &&
+        (queue.all_handed_out() || !error.empty() || local.failed()))
+      break;
+    check_faults(last_liveness);
     if (progress) backoff.reset();
     else backoff.idle();
   }
-  if (local.joinable()) local.join();
-  if (local_error) {
+  if (const std::exception_ptr local_error = local.join()) {
     broken_ = true;
     std::rethrow_exception(local_error);
   }
@@ -419,6 +342,72 @@ void MpiEvaluator::evaluate(std::span<const EvalTask> tasks, std::span<trial::Tr
   // every task answered exactly once
   if (!queue.complete()) fail("internal error: " + queue.answers_report());
   trials_ += n;
+}
+
+bool MpiEvaluator::send_work(Peer& p, WorkQueue& queue, std::span<const EvalTask> tasks,
+                             BatchGenotypes& genotypes) {
+  const auto [b, c] = queue.take(p.threads);
+  if (c == 0) return false;
+  wire::Work w;
+  w.batch = batch_;
+  w.begin = static_cast<std::uint64_t>(b);
+  for (long long i = b; i < b + c; ++i) {
+    const std::uint32_t id = genotypes.id_of(i);
+    if (!p.has_genotype[id]) {
+      w.genotypes.emplace_back(id, genotypes.text(id));
+      p.has_genotype[id] = 1;
+    }
+    w.tasks.push_back(wire::to_wire(tasks[static_cast<std::size_t>(i)], id));
+  }
+  if (!send_bytes(p.rank, wire::encode(w), options_.timeout_s))
+    fail(p.name() + " did not take a chunk of work within " + fmt_s(options_.timeout_s) +
+         " s (--mpi-timeout)");
+  p.busy = true;
+  p.begin = static_cast<std::uint64_t>(b);
+  p.count = static_cast<std::uint64_t>(c);
+  p.since = Clock::now();
+  return true;
+}
+
+void MpiEvaluator::receive(int from, std::span<const char> bytes, WorkQueue& queue,
+                           std::span<trial::TrialOutcome> out, std::string& error) {
+  Peer* p = nullptr;
+  for (auto& q : peers_)
+    if (q.rank == from) p = &q;
+  if (!p) fail("a message from rank " + std::to_string(from) + ", which is not in the session");
+  const auto type = wire::message_type(bytes);
+  if (type != wire::MessageType::result)
+    fail(p->name() + " sent message type " + std::to_string(static_cast<int>(type)) +
+         " during a batch (protocol error)");
+  wire::Result r = wire::decode_result(bytes);
+  if (!p->busy || r.batch != batch_ || r.begin != p->begin || r.count != p->count)
+    fail(p->name() + " answered trials " + std::to_string(r.begin) + "+" +
+         std::to_string(r.count) + " of batch " + std::to_string(r.batch) +
+         ", which it was not given (protocol error)");
+  p->busy = false;
+  if (!r.ok) {
+    if (error.empty()) error = p->name() + ": " + r.error;
+    return;
+  }
+  if (r.outcomes.size() != r.count)
+    fail(p->name() + " sent " + std::to_string(r.outcomes.size()) + " outcomes for " +
+         std::to_string(r.count) + " trials (protocol error)");
+  // the local thread writes other outcomes of `out`: [begin, begin + count) is this chunk's
+  std::copy(r.outcomes.begin(), r.outcomes.end(), out.begin() + static_cast<long long>(r.begin));
+  queue.answer(static_cast<long long>(r.begin), static_cast<long long>(r.count));
+}
+
+void MpiEvaluator::check_faults(Clock::time_point& last_liveness) const {
+  for (const auto& p : peers_)
+    if (p.busy && seconds_since(p.since) > options_.timeout_s)
+      fail(p.name() + " has not answered its chunk of " + p.chunk() + " within " +
+           fmt_s(options_.timeout_s) +
+           " s: it hangs or is too slow (raise --mpi-timeout if its chunks take longer)");
+  if (seconds_since(last_liveness) > 0.5) {
+    last_liveness = Clock::now();
+    for (const auto& p : peers_)
+      if (p.same_host && process_gone(p.pid)) fail(p.died());
+  }
 }
 
 // rank 0: the session start (see the header); the peers, or InputError
@@ -441,7 +430,7 @@ std::vector<Peer> handshake(const SessionSetup& setup, int threads, const Sessio
   std::vector<char> bytes;
   while (answers < ranks - 1 && seconds_since(t0) < options.timeout_s) {
     int from = -1;
-    if (!try_receive(MPI_ANY_SOURCE, bytes, from)) {
+    if (!try_receive(kAnyRank, bytes, from)) {
       nap();
       continue;
     }
@@ -512,16 +501,6 @@ std::vector<Peer> handshake(const SessionSetup& setup, int threads, const Sessio
   return peers;
 }
 
-// a worker: the next message from rank 0 (no timeout: rank 0 may think for long, and when it
-// dies the launcher ends the job)
-std::vector<char> receive_from_root() {
-  std::vector<char> bytes;
-  int from = -1;
-  Backoff backoff;
-  while (!try_receive(0, bytes, from)) backoff.idle();
-  return bytes;
-}
-
 }  // namespace
 
 Runtime::Runtime(int& argc, char**& argv) {
@@ -549,7 +528,7 @@ int Runtime::finish(int exit_code) {
     std::vector<char> bytes;
     while (left > 0 && seconds_since(t0) < 60.0) {
       int from = -1;
-      if (!try_receive(MPI_ANY_SOURCE, bytes, from)) {
+      if (!try_receive(kAnyRank, bytes, from)) {
         nap();
         continue;
       }
