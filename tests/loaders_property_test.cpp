@@ -7,7 +7,6 @@
 // the semantic checks behind it are reached and a resume that passes them runs to the end.
 // In-process for speed; a smaller sample goes through the binary to check the exit codes
 // themselves.
-#include <sys/wait.h>
 
 #include <atomic>
 
@@ -42,6 +41,7 @@
 #include "lrwalk/trial/trial.hpp"
 #include "lrwalk/trial3d/sensors.hpp"
 #include "lrwalk/trial3d/trial3d.hpp"
+#include "lrwalk_binary.hpp"
 #include "temp_dir.hpp"
 
 namespace lrwalk {
@@ -267,12 +267,8 @@ TEST(LoadersProperty, TheBinaryAnswersMutatedInputsWithExitZeroOrTwo) {
       write_fresh(copy, text);
       std::string cmd = c.command;
       cmd.replace(cmd.find("{}"), 2, copy.string());
-      const std::string log = (dir.path() / "log.txt").string();
-      const int status =
-          std::system(("timeout 10 " + std::string(LRWALK_BINARY) + " " + cmd + " > " + log + " 2>&1").c_str());
-      const std::string printed = read_all(log);
-      ASSERT_TRUE(WIFEXITED(status)) << cmd << " (" << what << ")";
-      const int rc = WEXITSTATUS(status);
+      const auto [rc, printed] = test_util::run_lrwalk(cmd, "timeout 10");
+      ASSERT_NE(rc, -1) << cmd << " (" << what << "): killed by a signal";
       EXPECT_TRUE(rc == 0 || rc == 2) << c.file << " (" << what << "): exit " << rc << "\n" << printed;
       if (rc == 2) {
         EXPECT_NE(printed.find("error"), std::string::npos) << printed;
@@ -425,12 +421,8 @@ TEST(LoadersProperty, TheBinaryResumesAMutatedCheckpointOrExitsTwo) {
     std::string what;
     const std::string text = mutated_checkpoint(original, rng, what);
     write_fresh(dir / "checkpoint.yaml", text);
-    const std::string log = (root.path() / "log.txt").string();
-    const int status = std::system(("timeout 10 " + std::string(LRWALK_BINARY) + " evolve --resume " +
-                                    dir.string() + " > " + log + " 2>&1").c_str());
-    const std::string printed = read_all(log);
-    ASSERT_TRUE(WIFEXITED(status)) << what;
-    const int rc = WEXITSTATUS(status);
+    const auto [rc, printed] = test_util::run_lrwalk("evolve --resume " + dir.string(), "timeout 10");
+    ASSERT_NE(rc, -1) << what << ": killed by a signal";
     EXPECT_TRUE(rc == 0 || rc == 2) << what << ": exit " << rc << "\n" << printed;
     if (rc == 2) {
       EXPECT_NE(printed.find("error"), std::string::npos) << printed;

@@ -18,14 +18,17 @@ struct BinaryResult {
   std::string output;
 };
 
-/// Runs `lrwalk ARGS` (ARGS as a shell would split them; may hold redirections of its own).
-inline BinaryResult run_lrwalk(const std::string& args) {
+/// Runs `PREFIX lrwalk ARGS` (as a shell would split them; ARGS may hold redirections of its
+/// own). PREFIX is what goes before the binary: environment assignments, `timeout 10`,
+/// `mpirun -np 2`; empty for none.
+inline BinaryResult run_lrwalk(const std::string& args, const std::string& prefix = "") {
   // one output file per process and call: ctest runs the CLI tests in parallel
   static int calls = 0;
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() /
       ("lrwalk_cli_output_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".txt");
-  const std::string cmd = std::string(LRWALK_BINARY) + " " + args + " > " + out.string() + " 2>&1";
+  const std::string cmd = (prefix.empty() ? "" : prefix + " ") + LRWALK_BINARY + " " + args +
+                          " > " + out.string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(out);
   std::stringstream ss;

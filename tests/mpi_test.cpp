@@ -25,6 +25,8 @@
 #include "lrwalk/trial/trial.hpp"
 #include "lrwalk/walker/walker.hpp"
 
+#include "lrwalk_binary.hpp"
+
 namespace lrwalk::parallel {
 namespace {
 
@@ -249,15 +251,13 @@ TEST(MpiRun, TwoRanksWriteTheBytesOfTheSingleProcessEval) {
   const fs::path dir = fs::temp_directory_path() / ("lrwalk_mpi_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string walker = std::string(LRWALK_SOURCE_DIR) + "/tests/data/mpi_walker.yaml";
-  const std::string args = " eval " + walker + " -n 6 --seed 4 -j 1 --set time_cap=2 --out ";
-  const std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ";
-  const std::string log = " > " + (dir / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(std::system((std::string(LRWALK_BINARY) + args + (dir / "one.csv").string() + log).c_str()), 0);
-  ASSERT_EQ(std::system((env + "mpirun --oversubscribe -np 2 " + LRWALK_BINARY + args +
-                         (dir / "two.csv").string() + log)
-                            .c_str()),
-            0)
-      << read_file(dir / "log.txt");
+  const std::string args = "eval " + walker + " -n 6 --seed 4 -j 1 --set time_cap=2 --out ";
+  const auto one = test_util::run_lrwalk(args + (dir / "one.csv").string());
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const auto two = test_util::run_lrwalk(args + (dir / "two.csv").string(),
+                                         "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                                         "mpirun --oversubscribe -np 2");
+  ASSERT_EQ(two.exit_code, 0) << two.output;
   EXPECT_EQ(read_file(dir / "one.csv"), read_file(dir / "two.csv"));
   EXPECT_FALSE(read_file(dir / "one.csv").empty());
   fs::remove_all(dir);

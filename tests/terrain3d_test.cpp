@@ -1,7 +1,6 @@
 // Tests of the 3D terrain generator (Appendix A): the constrained-walk layer, the heightfield, its
 // statistics, the 3D presets and the `terrain` command on a heightfield preset.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,6 +18,7 @@
 #include "lrwalk/core/error.hpp"
 #include "lrwalk/terrain/generate3d.hpp"
 #include "lrwalk/terrain/presets.hpp"
+#include "lrwalk_binary.hpp"
 #include "temp_dir.hpp"
 
 namespace lrwalk::terrain {
@@ -37,12 +37,7 @@ std::string read_all(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
-
-/// Runs a shell command and returns its exit code.
-int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test_util::run_lrwalk;
 
 /// A short rough terrain (fast): 20 m, the paper's grid and window, the roughest r.
 Terrain3dParams short_params(double r = 0.02) {
@@ -441,11 +436,9 @@ TEST(Terrain3dPresets, BadFilesNameFileLineAndKey) {
 TEST(Terrain3dCommand, WritesCsvAndPpm) {
   TempDir dir("cmd_ok");
   const fs::path csv = dir.path() / "grid.csv", ppm = dir.path() / "grid.ppm";
-  const fs::path out = dir.path() / "stdout";
-  const std::string cmd = std::string(LRWALK_BINARY) + " terrain rough_max --seed 3 --length 8" +
-                          " --out " + csv.string() + " --image " + ppm.string() + " > " +
-                          out.string();
-  ASSERT_EQ(run(cmd), 0) << cmd;
+  const auto r = run_lrwalk("terrain rough_max --seed 3 --length 8 --out " + csv.string() +
+                            " --image " + ppm.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   Terrain3dParams p = load_heightfield_preset("rough_max");
   p.length_m = 8.0;
   const Heightfield expected = heightfield_for_seed(p, 3);
@@ -487,9 +480,8 @@ TEST(Terrain3dCommand, WritesCsvAndPpm) {
   for (int u = w / 2; u < w && !varied; u += 7) varied = pixel(u, h / 2) != pixel(w / 2, h / 2);
   EXPECT_TRUE(varied);
 
-  const std::string text = read_all(out);
   for (const char* want : {"heightfield", "max slope", "step-to-step sd", "Flame leg length", "flat part"})
-    EXPECT_NE(text.find(want), std::string::npos) << want << "\n" << text;
+    EXPECT_NE(r.output.find(want), std::string::npos) << want << "\n" << r.output;
   for (const auto& entry : fs::directory_iterator(dir.path()))
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
 }
@@ -497,20 +489,19 @@ TEST(Terrain3dCommand, WritesCsvAndPpm) {
 TEST(Terrain3dCommand, BadInputExitsTwoWithoutOutput) {
   TempDir dir("cmd_bad");
   const fs::path out = dir.path() / "grid.csv", ppm = dir.path() / "grid.ppm";
-  const std::string bin = std::string(LRWALK_BINARY) + " terrain ";
-  const std::string quiet = " > /dev/null 2>&1";
+  const auto exit_code = [](const std::string& args) { return run_lrwalk("terrain " + args).exit_code; };
   // --image needs a heightfield preset; lengths and step lengths are checked; missing directory
-  EXPECT_EQ(run(bin + "paper2d --seed 1 --image " + ppm.string() + quiet), 2);
-  EXPECT_EQ(run(bin + "slightly_rough --seed 1 --length=-4 --out " + out.string() + quiet), 2);
-  EXPECT_EQ(run(bin + "slightly_rough --seed 1 --step-length 0 --out " + out.string() + quiet), 2);
-  EXPECT_EQ(run(bin + "slightly_rough --seed 1 --length 5 --image " +
-                (dir.path() / "no_dir" / "x.ppm").string() + quiet),
+  EXPECT_EQ(exit_code("paper2d --seed 1 --image " + ppm.string()), 2);
+  EXPECT_EQ(exit_code("slightly_rough --seed 1 --length=-4 --out " + out.string()), 2);
+  EXPECT_EQ(exit_code("slightly_rough --seed 1 --step-length 0 --out " + out.string()), 2);
+  EXPECT_EQ(exit_code("slightly_rough --seed 1 --length 5 --image " +
+                      (dir.path() / "no_dir" / "x.ppm").string()),
             2);
   EXPECT_TRUE(fs::is_empty(dir.path()));
   // 2D behaviour is unchanged: the default step length is still 1 m there
-  const fs::path so = dir.path() / "stdout";
-  ASSERT_EQ(run(bin + "paper2d --seed 1 --length 20 > " + so.string()), 0);
-  EXPECT_NE(read_all(so).find("h(x + 1 m)"), std::string::npos) << read_all(so);
+  const auto r = run_lrwalk("terrain paper2d --seed 1 --length 20");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("h(x + 1 m)"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 // Tests of the 2D terrain generator (Section 2.2), its statistics, presets and the `terrain`
 // command.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include "lrwalk/core/error.hpp"
 #include "lrwalk/terrain/generate2d.hpp"
 #include "lrwalk/terrain/presets.hpp"
+#include "lrwalk_binary.hpp"
 #include "temp_dir.hpp"
 
 namespace lrwalk::terrain {
@@ -29,13 +29,7 @@ struct TempDir : test_util::TempDir {
   explicit TempDir(const std::string& tag) : test_util::TempDir("lrwalk_terrain_test", tag) {}
 };
 using test_util::write_text;
-
-
-/// Runs a shell command and returns its exit code.
-int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test_util::run_lrwalk;
 
 // ---- generation ---------------------------------------------------------------------------------
 
@@ -345,9 +339,8 @@ TEST(TerrainPresets, FileByPathAndLocatedErrors) {
 TEST(TerrainCommand, WritesCsvThatRoundTrips) {
   TempDir dir("cmd_ok");
   const fs::path out = dir.path() / "terrain.csv";
-  const std::string cmd = std::string(LRWALK_BINARY) + " terrain paper2d --seed 7 --length 30" +
-                          " --out " + out.string() + " > " + (dir.path() / "stdout").string();
-  ASSERT_EQ(run(cmd), 0) << cmd;
+  const auto r = run_lrwalk("terrain paper2d --seed 7 --length 30 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(out);
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
@@ -368,10 +361,8 @@ TEST(TerrainCommand, WritesCsvThatRoundTrips) {
   }
   EXPECT_EQ(rows, expected.heights_m().size());
   // the statistics were printed; no temporary file is left
-  std::ifstream so(dir.path() / "stdout");
-  const std::string text((std::istreambuf_iterator<char>(so)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("max |slope|"), std::string::npos) << text;
-  EXPECT_NE(text.find("leg length"), std::string::npos) << text;
+  EXPECT_NE(r.output.find("max |slope|"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("leg length"), std::string::npos) << r.output;
   for (const auto& entry : fs::directory_iterator(dir.path()))
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
 }
@@ -379,12 +370,11 @@ TEST(TerrainCommand, WritesCsvThatRoundTrips) {
 TEST(TerrainCommand, BadInputExitsTwoWithoutOutput) {
   TempDir dir("cmd_bad");
   const fs::path out = dir.path() / "terrain.csv";
-  const std::string bin = std::string(LRWALK_BINARY) + " terrain ";
-  const std::string quiet = " > /dev/null 2>&1";
-  EXPECT_EQ(run(bin + "no_such_terrain --seed 1 --out " + out.string() + quiet), 2);
-  EXPECT_EQ(run(bin + "paper2d --seed 1 --length=-4 --out " + out.string() + quiet), 2);
-  EXPECT_EQ(run(bin + "paper2d --seed 1 --step-length 0 --out " + out.string() + quiet), 2);
-  EXPECT_EQ(run(bin + "paper2d --out " + out.string() + quiet), 2);  // --seed is required
+  const auto exit_code = [](const std::string& args) { return run_lrwalk("terrain " + args).exit_code; };
+  EXPECT_EQ(exit_code("no_such_terrain --seed 1 --out " + out.string()), 2);
+  EXPECT_EQ(exit_code("paper2d --seed 1 --length=-4 --out " + out.string()), 2);
+  EXPECT_EQ(exit_code("paper2d --seed 1 --step-length 0 --out " + out.string()), 2);
+  EXPECT_EQ(exit_code("paper2d --out " + out.string()), 2);  // --seed is required
   EXPECT_FALSE(fs::exists(out));
   EXPECT_TRUE(fs::is_empty(dir.path()));  // no temporary file either
 }
@@ -393,9 +383,9 @@ TEST(TerrainCommand, PresetDirectoryFromEnvironment) {
   TempDir dir("cmd_env");
   write_text(dir.path() / "gentle.yaml", "step: 0.005\nlength: 10\n");
   const fs::path out = dir.path() / "gentle.csv";
-  const std::string cmd = "LRWALK_TERRAIN_DIR=" + dir.path().string() + " " + LRWALK_BINARY +
-                          " terrain gentle --seed 1 --out " + out.string() + " > /dev/null";
-  ASSERT_EQ(run(cmd), 0) << cmd;
+  const auto r = run_lrwalk("terrain gentle --seed 1 --out " + out.string(),
+                            "LRWALK_TERRAIN_DIR=" + dir.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(out);
   std::size_t lines = 0;
   for (std::string line; std::getline(in, line);) ++lines;
