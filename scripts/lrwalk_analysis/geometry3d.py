@@ -4,11 +4,14 @@ of a 3D trial: for each body ``<body>_x,_y,_z`` (its centre of mass, m) and ``<b
 
 Each body is a uniform box centred on its centre of mass whose axes are the body axes (ODE's
 ``dMassSetBoxTotal`` in ``src/model3d/flame.cpp``: in the zero pose every body frame is the world
-frame). The sizes and joint offsets below are the defaults of ``configs/models/flame.yaml`` =
-``model3d::FlameParams`` (``include/lrwalk/model3d/params.hpp``, docs/MODEL3D.md "Bodies"); a trial
-run with another model file draws with these defaults (the kinematics CSV does not carry them)."""
+frame). The sizes and joint offsets come from the model a trial ran with (:meth:`Geometry3d.from_model`,
+the ``model:`` section of the resolved trial config K.config.yaml that ``lrwalk eval --kinematics``
+writes beside K.csv); the defaults are those of ``configs/models/flame.yaml`` =
+``model3d::FlameParams`` (``include/lrwalk/model3d/params.hpp``, docs/MODEL3D.md "Bodies")."""
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 
@@ -16,44 +19,104 @@ import numpy as np
 BODIES = ("torso", "hiplink_l", "hiplink_r", "thigh_l", "thigh_r", "shank_l", "shank_r",
           "foot_l", "foot_r")
 
-# flame.yaml: torso {length 0.3, depth 0.1, width 0.2, com 0.15}, hip_link {length 0.083, depth
-# 0.05, height 0.05}, pelvis_width 0.166, thigh {length 0.3155, depth/width 0.05, com 0.15775},
-# shank {length 0.2915, depth/width 0.04, com 0.14575}, foot {length 0.2, width 0.1, thickness
-# 0.014, heel_to_ankle 0.05, ankle_height 0.043}
-TORSO_LENGTH_M, TORSO_COM_M = 0.3, 0.15
-PELVIS_WIDTH_M = 0.166
-THIGH_LENGTH_M, THIGH_COM_M = 0.3155, 0.15775
-SHANK_LENGTH_M, SHANK_COM_M = 0.2915, 0.14575
-FOOT_LENGTH_M, FOOT_WIDTH_M, FOOT_THICKNESS_M = 0.2, 0.1, 0.014
-HEEL_TO_ANKLE_M, ANKLE_HEIGHT_M = 0.05, 0.043
 
-#: Box size (x, y, z) of each body in its own frame, m.
-BOX_SIZE_M = {
-    "torso": (0.1, 0.2, TORSO_LENGTH_M),
-    "hiplink_l": (0.05, 0.083, 0.05), "hiplink_r": (0.05, 0.083, 0.05),
-    "thigh_l": (0.05, 0.05, THIGH_LENGTH_M), "thigh_r": (0.05, 0.05, THIGH_LENGTH_M),
-    "shank_l": (0.04, 0.04, SHANK_LENGTH_M), "shank_r": (0.04, 0.04, SHANK_LENGTH_M),
-    "foot_l": (FOOT_LENGTH_M, FOOT_WIDTH_M, FOOT_THICKNESS_M),
-    "foot_r": (FOOT_LENGTH_M, FOOT_WIDTH_M, FOOT_THICKNESS_M),
-}
+@dataclasses.dataclass(frozen=True)
+class Geometry3d:
+    """What the drawing needs of the Flame model: each body's box and where its joints sit
+    (flame.yaml's keys; lengths along the body's z axis, depth along x, width along y)."""
+    torso_length_m: float = 0.3
+    torso_depth_m: float = 0.1
+    torso_width_m: float = 0.2
+    torso_com_m: float = 0.15            # above the pelvis centre
+    hip_link_length_m: float = 0.083     # along y
+    hip_link_depth_m: float = 0.05
+    hip_link_height_m: float = 0.05
+    pelvis_width_m: float = 0.166        # between the hip joints
+    thigh_length_m: float = 0.3155
+    thigh_depth_m: float = 0.05
+    thigh_width_m: float = 0.05
+    thigh_com_m: float = 0.15775         # below the hip joint
+    shank_length_m: float = 0.2915
+    shank_depth_m: float = 0.04
+    shank_width_m: float = 0.04
+    shank_com_m: float = 0.14575         # below the knee
+    foot_length_m: float = 0.2
+    foot_width_m: float = 0.1
+    foot_thickness_m: float = 0.014
+    heel_to_ankle_m: float = 0.05
+    ankle_height_m: float = 0.043
 
-# the foot's centre of mass relative to its ankle (flame.cpp foot_com_offset)
-_FOOT_COM_FROM_ANKLE = (0.5 * FOOT_LENGTH_M - HEEL_TO_ANKLE_M, 0.0, -ANKLE_HEIGHT_M + 0.5 * FOOT_THICKNESS_M)
+    @classmethod
+    def from_model(cls, model: dict | None) -> Geometry3d:
+        """The geometry of a resolved 3D ``model:`` section (lrwalk writes every key); keys it
+        lacks keep flame.yaml's values."""
+        model = model or {}
+        values = {}
+        for f in dataclasses.fields(cls):
+            name = f.name.removesuffix("_m")
+            if name == "pelvis_width":
+                section, key = model, "pelvis_width"
+            elif name in ("heel_to_ankle", "ankle_height"):
+                section, key = model.get("foot") or {}, name
+            else:
+                body = next(b for b in ("hip_link", "torso", "thigh", "shank", "foot") if name.startswith(b + "_"))
+                section, key = model.get(body) or {}, name[len(body) + 1:]
+            if key in section:
+                values[f.name] = float(section[key])
+        return cls(**values)
 
-#: Named points in body coordinates (relative to the body's centre of mass): the joints, the
-#: torso top and the middle of the heel and toe edges of each sole (the contact points).
-POINTS_IN_BODY_M: dict[str, tuple[str, tuple[float, ...]]] = {
-    "pelvis": ("torso", (0.0, 0.0, -TORSO_COM_M)),
-    "torso_top": ("torso", (0.0, 0.0, TORSO_LENGTH_M - TORSO_COM_M)),
-}
-for _s in ("l", "r"):
-    POINTS_IN_BODY_M[f"hip_{_s}"] = (f"thigh_{_s}", (0.0, 0.0, THIGH_COM_M))
-    POINTS_IN_BODY_M[f"knee_{_s}"] = (f"thigh_{_s}", (0.0, 0.0, THIGH_COM_M - THIGH_LENGTH_M))
-    POINTS_IN_BODY_M[f"knee_{_s}_shank"] = (f"shank_{_s}", (0.0, 0.0, SHANK_COM_M))
-    POINTS_IN_BODY_M[f"ankle_{_s}"] = (f"shank_{_s}", (0.0, 0.0, SHANK_COM_M - SHANK_LENGTH_M))
-    POINTS_IN_BODY_M[f"ankle_{_s}_foot"] = (f"foot_{_s}", tuple(-c for c in _FOOT_COM_FROM_ANKLE))
-    POINTS_IN_BODY_M[f"heel_{_s}"] = (f"foot_{_s}", (-0.5 * FOOT_LENGTH_M, 0.0, -0.5 * FOOT_THICKNESS_M))
-    POINTS_IN_BODY_M[f"toe_{_s}"] = (f"foot_{_s}", (0.5 * FOOT_LENGTH_M, 0.0, -0.5 * FOOT_THICKNESS_M))
+    def box_size_m(self) -> dict[str, tuple[float, float, float]]:
+        """Box size (x, y, z) of each body in its own frame, m."""
+        hip_link = (self.hip_link_depth_m, self.hip_link_length_m, self.hip_link_height_m)
+        thigh = (self.thigh_depth_m, self.thigh_width_m, self.thigh_length_m)
+        shank = (self.shank_depth_m, self.shank_width_m, self.shank_length_m)
+        foot = (self.foot_length_m, self.foot_width_m, self.foot_thickness_m)
+        return {"torso": (self.torso_depth_m, self.torso_width_m, self.torso_length_m),
+                "hiplink_l": hip_link, "hiplink_r": hip_link, "thigh_l": thigh, "thigh_r": thigh,
+                "shank_l": shank, "shank_r": shank, "foot_l": foot, "foot_r": foot}
+
+    def foot_com_from_ankle_m(self) -> tuple[float, float, float]:
+        """The foot's centre of mass relative to its ankle (flame.cpp foot_com_offset)."""
+        return (0.5 * self.foot_length_m - self.heel_to_ankle_m, 0.0,
+                -self.ankle_height_m + 0.5 * self.foot_thickness_m)
+
+    def points_in_body_m(self) -> dict[str, tuple[str, tuple[float, ...]]]:
+        """Named points in body coordinates (relative to the body's centre of mass): the joints,
+        the torso top and the middle of the heel and toe edges of each sole (the contact points)."""
+        pts: dict[str, tuple[str, tuple[float, ...]]] = {
+            "pelvis": ("torso", (0.0, 0.0, -self.torso_com_m)),
+            "torso_top": ("torso", (0.0, 0.0, self.torso_length_m - self.torso_com_m)),
+        }
+        foot_com = self.foot_com_from_ankle_m()
+        sole_z = -0.5 * self.foot_thickness_m
+        for s in ("l", "r"):
+            pts[f"hip_{s}"] = (f"thigh_{s}", (0.0, 0.0, self.thigh_com_m))
+            pts[f"knee_{s}"] = (f"thigh_{s}", (0.0, 0.0, self.thigh_com_m - self.thigh_length_m))
+            pts[f"knee_{s}_shank"] = (f"shank_{s}", (0.0, 0.0, self.shank_com_m))
+            pts[f"ankle_{s}"] = (f"shank_{s}", (0.0, 0.0, self.shank_com_m - self.shank_length_m))
+            pts[f"ankle_{s}_foot"] = (f"foot_{s}", tuple(-c for c in foot_com))
+            pts[f"heel_{s}"] = (f"foot_{s}", (-0.5 * self.foot_length_m, 0.0, sole_z))
+            pts[f"toe_{s}"] = (f"foot_{s}", (0.5 * self.foot_length_m, 0.0, sole_z))
+        return pts
+
+
+#: flame.yaml's geometry, and the sizes and points it gives (drawn when a trial's config is not known).
+DEFAULT = Geometry3d()
+TORSO_LENGTH_M, TORSO_COM_M = DEFAULT.torso_length_m, DEFAULT.torso_com_m
+PELVIS_WIDTH_M = DEFAULT.pelvis_width_m
+THIGH_LENGTH_M, THIGH_COM_M = DEFAULT.thigh_length_m, DEFAULT.thigh_com_m
+SHANK_LENGTH_M, SHANK_COM_M = DEFAULT.shank_length_m, DEFAULT.shank_com_m
+FOOT_LENGTH_M, FOOT_WIDTH_M, FOOT_THICKNESS_M = DEFAULT.foot_length_m, DEFAULT.foot_width_m, DEFAULT.foot_thickness_m
+HEEL_TO_ANKLE_M, ANKLE_HEIGHT_M = DEFAULT.heel_to_ankle_m, DEFAULT.ankle_height_m
+BOX_SIZE_M = DEFAULT.box_size_m()
+POINTS_IN_BODY_M = DEFAULT.points_in_body_m()
+
+
+def geometry_of(kin, geometry: Geometry3d | None = None) -> Geometry3d:
+    """``geometry``, else the one a DataFrame of :func:`.kinematics.load_kinematics3d` carries in
+    its ``attrs``, else flame.yaml's."""
+    return geometry or getattr(kin, "attrs", {}).get("geometry") or DEFAULT
+
 
 #: Box corners in units of half the box size, in the order the faces below use.
 CORNER_SIGNS = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], float)
@@ -85,22 +148,25 @@ def body_poses(kin):
     return pos, quat
 
 
-def box_corners(kin) -> np.ndarray:
-    """World corners (n, 9, 8, 3) of every body's box (corner order of CORNER_SIGNS)."""
+def box_corners(kin, geometry: Geometry3d | None = None) -> np.ndarray:
+    """World corners (n, 9, 8, 3) of every body's box (corner order of CORNER_SIGNS), with the
+    sizes of :func:`geometry_of`."""
     pos, quat = body_poses(kin)
     rot = quaternion_matrix(quat)                                          # (n, 9, 3, 3)
-    half = 0.5 * np.array([BOX_SIZE_M[b] for b in BODIES])                 # (9, 3)
+    sizes = geometry_of(kin, geometry).box_size_m()
+    half = 0.5 * np.array([sizes[b] for b in BODIES])                      # (9, 3)
     local = CORNER_SIGNS[None, :, :] * half[:, None, :]                    # (9, 8, 3)
     return pos[:, :, None, :] + np.einsum("nbij,bkj->nbki", rot, local)
 
 
-def points(kin) -> dict:
-    """World positions {name: (n, 3)} of POINTS_IN_BODY_M (joints from either side of each joint,
-    so that a test can check that the poses hold together)."""
+def points(kin, geometry: Geometry3d | None = None) -> dict:
+    """World positions {name: (n, 3)} of the points of :meth:`Geometry3d.points_in_body_m` (joints
+    from either side of each joint, so that a test can check that the poses hold together), with
+    the geometry of :func:`geometry_of`."""
     pos, quat = body_poses(kin)
     rot = quaternion_matrix(quat)
     out = {}
-    for name, (body, local) in POINTS_IN_BODY_M.items():
+    for name, (body, local) in geometry_of(kin, geometry).points_in_body_m().items():
         b = BODIES.index(body)
         out[name] = pos[:, b] + rot[:, b] @ np.asarray(local, float)
     return out

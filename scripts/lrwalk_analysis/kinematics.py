@@ -7,7 +7,9 @@ there is no config), which :func:`.geometry.stick_points` draws with.
 
 A 3D trial (the Flame walker) writes other columns (hip_x/y/z, torso_pitch/roll/yaw, joint angles,
 the same contact flags, then each body's pose ``<body>_x.._qz``) and a heightfield ``x,y,z`` beside
-it: :func:`load_kinematics3d` and :func:`load_heightfield` read those."""
+it: :func:`load_kinematics3d` and :func:`load_heightfield` read those; its DataFrame carries the
+body geometry of the same K.config.yaml (:class:`.geometry3d.Geometry3d`; flame.yaml's when there
+is no config), which :mod:`.geometry3d` and the 3D viewer draw with."""
 
 from __future__ import annotations
 
@@ -57,15 +59,26 @@ def config_path_for(kinematics_path) -> Path:
     return _path_beside(kinematics_path, ".config.yaml")
 
 
-def load_geometry2d(config_path) -> Geometry2d:
-    """The segment geometry of a resolved 2D trial config (its ``model:`` section)."""
+def _model_section(config_path, walker: str) -> dict:
+    """The ``model:`` section of a resolved trial config (ValueError naming the file if none)."""
     try:
         doc = yaml.safe_load(Path(config_path).read_text())
     except yaml.YAMLError as e:
         raise ValueError(f"{config_path}: not a YAML trial config ({e})") from e
     if not isinstance(doc, dict) or not isinstance(doc.get("model"), dict):
-        raise ValueError(f"{config_path}: not a resolved 2D trial config (no model: section)")
-    return Geometry2d.from_model(doc["model"])
+        raise ValueError(f"{config_path}: not a resolved {walker} trial config (no model: section)")
+    return doc["model"]
+
+
+def load_geometry2d(config_path) -> Geometry2d:
+    """The segment geometry of a resolved 2D trial config (its ``model:`` section)."""
+    return Geometry2d.from_model(_model_section(config_path, "2D"))
+
+
+def load_geometry3d(config_path):
+    """The body geometry (:class:`.geometry3d.Geometry3d`) of a resolved 3D trial config."""
+    from .geometry3d import Geometry3d
+    return Geometry3d.from_model(_model_section(config_path, "3D"))
 
 
 def load_kinematics(path, config=None) -> pd.DataFrame:
@@ -90,7 +103,9 @@ def kinematics_is_3d(path) -> bool:
         return is_3d(f.readline().strip().split(","))
 
 
-def load_kinematics3d(path) -> pd.DataFrame:
+def load_kinematics3d(path, config=None) -> pd.DataFrame:
+    """A 3D trial's kinematics, with the body geometry of ``config`` (default: K.config.yaml beside
+    it, when there is one) in ``attrs["geometry"]`` (:class:`.geometry3d.Geometry3d`)."""
     from .geometry3d import BODIES
     kin = pd.read_csv(path)
     need = list(REQUIRED_COLUMNS_3D) + [f"{b}_{c}" for b in BODIES for c in ("x", "y", "z", "qw", "qx", "qy", "qz")]
@@ -100,6 +115,9 @@ def load_kinematics3d(path) -> pd.DataFrame:
                          f"{' ...' if len(missing) > 8 else ''})")
     if kin.empty:
         raise ValueError(f"{path}: no rows")
+    config_path = Path(config) if config is not None else config_path_for(path)
+    if config is not None or config_path.exists():
+        kin.attrs["geometry"] = load_geometry3d(config_path)
     return kin
 
 

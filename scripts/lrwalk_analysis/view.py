@@ -8,7 +8,8 @@ recognised by its body-pose columns such as torso_qw) gets the 3D page instead: 
 its box in perspective, the camera following the pelvis from the right rear (drag to orbit, wheel
 to zoom), the heightfield K.terrain.csv (x,y,z) near the walker as a shaded mesh, feet coloured
 while in contact, and a readout of t, hip x, torso roll/pitch and the stance leg; --gif draws the
-same view. Box sizes are Flame's defaults (configs/models/flame.yaml)."""
+same view. Box sizes and joint offsets are those of the trial's model, from K.config.yaml as in 2D
+(Flame's defaults, configs/models/flame.yaml, without one)."""
 
 from __future__ import annotations
 
@@ -35,7 +36,7 @@ def parse_args(argv):
     p.add_argument("--gif", type=Path, help="animated GIF to write")
     p.add_argument("--terrain", type=Path, help="terrain CSV (default: K.terrain.csv; x,y,z for a 3D trial)")
     p.add_argument("--config", type=Path,
-                   help="resolved trial config whose model geometry is drawn (2D; default: K.config.yaml)")
+                   help="resolved trial config whose model geometry is drawn (default: K.config.yaml)")
     p.add_argument("--rate", type=float, default=100.0, help="frames per simulated second in the page (default 100)")
     p.add_argument("--gif-fps", type=int, default=25, help="GIF frames per second (default 25)")
     p.add_argument("--gif-playback", type=float, default=1.0,
@@ -49,15 +50,17 @@ def main(argv=None) -> int:
     args = parse_args(sys.argv[1:] if argv is None else argv)
     try:
         three_d = kinematics_is_3d(args.kinematics)
-        kin = load_kinematics3d(args.kinematics) if three_d else load_kinematics(args.kinematics, args.config)
+        load = load_kinematics3d if three_d else load_kinematics
+        kin = load(args.kinematics, args.config)
         terrain_file = args.terrain or terrain_path_for(args.kinematics)
         terrain = (load_heightfield if three_d else load_terrain)(terrain_file)
     except (OSError, ValueError) as e:
         print(f"scripts/view: {e}", file=sys.stderr)
         return 2
-    if not three_d and "geometry" not in kin.attrs:
-        print(f"scripts/view: no trial config at {config_path_for(args.kinematics)}: drawing Table 1's "
-              "segment geometry", file=sys.stderr)
+    if "geometry" not in kin.attrs:
+        default = "flame.yaml's body sizes" if three_d else "Table 1's segment geometry"
+        print(f"scripts/view: no trial config at {config_path_for(args.kinematics)}: drawing {default}",
+              file=sys.stderr)
     if terrain is None:
         print(f"scripts/view: no terrain at {terrain_file}: drawing the walker without it", file=sys.stderr)
     # the 3D page and GIF for a 3D trial, else the 2D ones (imported only when written)

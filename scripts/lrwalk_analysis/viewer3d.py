@@ -6,8 +6,8 @@ the heightfield within a few metres of the walker as a shaded mesh, feet coloure
 the ground (contact points marked, the stance sole outlined), play/pause, speed, a time scrubber
 and a readout of time, hip position, torso roll/pitch/yaw, speed, torque cost and the stance leg.
 
-The browser computes the box corners from the embedded body poses with the sizes of
-geometry3d.BOX_SIZE_M; :func:`screen_position` mirrors the page's camera for the browser test and
+The browser computes the box corners from the embedded body poses with the sizes of the trial's
+model (geometry3d.Geometry3d from K.config.yaml beside the CSV; flame.yaml's without one); :func:`screen_position` mirrors the page's camera for the browser test and
 the GIF (:mod:`.animation3d`). URL options: ``gait3d.html?t=1.2&paused=1&speed=0.5&az=-125&el=18&dist=2.6``
 (camera azimuth and elevation in degrees, distance in m)."""
 
@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from . import style
-from .geometry3d import BODIES, BOX_SIZE_M, POINTS_IN_BODY_M, body_poses
+from .geometry3d import BODIES, body_poses, geometry_of
 from .viewer_common import (
     SPEED_WINDOW_S,
     common_data,
@@ -55,6 +55,8 @@ LEGEND = [("walker", "torso, pelvis"), ("left", "left leg"), ("right", "right le
 
 def frame_data3d(kin: pd.DataFrame, heightfield, rate_hz=100.0) -> dict:
     """The page's data: frames at about rate_hz (every n-th kinematics row)."""
+    geometry = geometry_of(kin)  # the trial's model (K.config.yaml), else flame.yaml's
+    sizes, body_points = geometry.box_size_m(), geometry.points_in_body_m()
     k, t, dt = sample_frames(kin, rate_hz)
     hip = k[["hip_x", "hip_y", "hip_z"]].to_numpy(float)
     pos, quat = body_poses(k)
@@ -64,9 +66,9 @@ def frame_data3d(kin: pd.DataFrame, heightfield, rate_hz=100.0) -> dict:
     data = {
         **common_data(k, t, dt, trailing_speed(t, hip[:, 0])),
         "bodies": list(BODIES),
-        "half": [[0.5 * s for s in BOX_SIZE_M[b]] for b in BODIES],
+        "half": [[0.5 * s for s in sizes[b]] for b in BODIES],
         "body_colour": [BODY_COLOURS[b] for b in BODIES],
-        "points": {n: [BODIES.index(b), list(p)] for n, (b, p) in POINTS_IN_BODY_M.items()},
+        "points": {n: [BODIES.index(b), list(p)] for n, (b, p) in body_points.items()},
         "pos": np.round(pos.reshape(-1), 5).tolist(),
         "quat": np.round(quat.reshape(-1), 5).tolist(),
         "hip": np.round(hip.reshape(-1), 4).tolist(),

@@ -144,6 +144,48 @@ def test_real_3d_trial_holds_together(lrwalk_binary, tmp_path):
         assert np.abs(gap).max() < 0.03
 
 
+def test_a_trial_of_an_overridden_model_is_drawn_with_its_resolved_config(lrwalk_binary, tmp_path):
+    # longer thighs and a longer foot than flame.yaml's: the geometry comes from K.config.yaml
+    kin_csv = tmp_path / "k.csv"
+    subprocess.run([str(lrwalk_binary), "eval", str(ROOT / "configs/genotypes/flame_lpd.yaml"),
+                    "-n", "1", "--seed", "1", "--threads", "1", "--set", "time_cap=0.3",
+                    "--set", "model.thigh.length=0.36", "--set", "model.thigh.com=0.18",
+                    "--set", "model.foot.length=0.24", "-o", str(tmp_path / "f.csv"),
+                    "--kinematics", str(kin_csv), "--kinematics-every", "5"],
+                   check=True, capture_output=True, timeout=60)
+    kin = load_kinematics3d(kin_csv)
+    geo = kin.attrs["geometry"]
+    assert (geo.thigh_length_m, geo.thigh_com_m, geo.foot_length_m) == (0.36, 0.18, 0.24)
+    assert geo.shank_length_m == g3.DEFAULT.shank_length_m
+    assert g3.box_corners(kin)[0, g3.BODIES.index("foot_l"), 7, 0] - \
+        g3.box_corners(kin)[0, g3.BODIES.index("foot_l"), 0, 0] == pytest.approx(0.24, abs=0.05)
+    # the joints hold together with the trial's geometry, and not with flame.yaml's
+    p, wrong = g3.points(kin), g3.points(kin, g3.DEFAULT)
+    for s in "lr":
+        assert np.abs(p[f"knee_{s}"] - p[f"knee_{s}_shank"]).max() < 2e-3
+        assert np.abs(wrong[f"knee_{s}"] - wrong[f"knee_{s}_shank"]).max() > 2e-2
+    # and the page embeds it
+    out = tmp_path / "k.html"
+    assert view.main([str(kin_csv), "--out", str(out)]) == 0
+    d = embedded_data(out)
+    assert d["half"][g3.BODIES.index("thigh_l")][2] == pytest.approx(0.18)
+    assert d["points"]["hip_l"][1][2] == pytest.approx(0.18)
+
+
+def test_the_default_geometry_is_the_built_in_flame_model(lrwalk_binary, tmp_path):
+    # a resolved config of the built-in defaults gives exactly the module's defaults
+    kin_csv = tmp_path / "k.csv"
+    subprocess.run([str(lrwalk_binary), "eval", str(ROOT / "configs/genotypes/flame_lpd.yaml"),
+                    "-n", "1", "--seed", "1", "--threads", "1", "--set", "time_cap=0.05",
+                    "-o", str(tmp_path / "f.csv"), "--kinematics", str(kin_csv)],
+                   check=True, capture_output=True, timeout=60)
+    assert load_kinematics3d(kin_csv).attrs["geometry"] == g3.DEFAULT
+    # a file that is not a resolved trial config is an error naming it
+    kin_csv.with_name("k.config.yaml").write_text("seed: 1\n")
+    with pytest.raises(ValueError, match="k.config.yaml"):
+        load_kinematics3d(kin_csv)
+
+
 def test_heightfield_reads_back_as_a_grid(k3d):
     hf = load_heightfield(k3d.with_name("k3d.terrain.csv"))
     assert hf.z.shape == (41, 51)
