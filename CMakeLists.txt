@@ -73,6 +73,7 @@ target_include_directories(lrwalk_core PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(lrwalk_core SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIR})
 lrwalk_module(terrain PUBLIC lrwalk_core)
 lrwalk_module(control PUBLIC lrwalk_core Eigen3::Eigen)
+target_include_directories(lrwalk_control PRIVATE ${PROJECT_SOURCE_DIR})  # Highway re-includes
 lrwalk_module(model2d PUBLIC lrwalk_terrain lrwalk_core Eigen3::Eigen)
 target_include_directories(lrwalk_model2d PRIVATE ${PROJECT_SOURCE_DIR})  # Highway re-includes
 lrwalk_module(model3d PUBLIC lrwalk_terrain lrwalk_core Eigen3::Eigen PkgConfig::ODE)

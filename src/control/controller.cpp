@@ -1,7 +1,13 @@
+// The controller: its sparse rows, and compute() as the double instantiation of the one template
+// in controller-inl.hpp (ControllerLanes instantiates it on SIMD lanes).
 #include "lrwalk/control/controller.hpp"
 
 #include <array>
 #include <stdexcept>
+
+#include <hwy/highway.h>
+
+#include "src/control/controller-inl.hpp"
 
 namespace lrwalk::control {
 
@@ -26,19 +32,19 @@ WeightMatrix LinearReactiveController::weights_at(double t_s) const {
   return (1.0 - a) * g_.w_init + a * g_.w_walk;
 }
 
-void LinearReactiveController::compute(double t_s, std::span<const double> raw,
-                                       std::span<double> torque) const {
-  const auto& l = g_.layout;
-  const auto& nz = g_.normalisation;
-  // Eq. 7, once per input
-  std::array<double, kMaxInputs> x;
-  const int ni = l.num_inputs();
-  for (int i = 0; i < ni; ++i) x[i] = nz.scale[i] * raw[i] + nz.shift[i];
-  // Eq. 3: blend factor from W_init (a = 0) to W_walk (a = 1)
-  const bool blending = g_.gait_initiation && t_s < g_.t_init_s;
-  const double a = blending ? t_s / g_.t_init_s : 1.0;
-  for (int n = 0; n < l.num_networks(); ++n) {
-    const Row& row = rows_[n];
+namespace {
+
+// one genotype's parameters for controller_compute_t (controller-inl.hpp) on double: the sparse
+// rows of the connected inputs
+struct SparseRows {
+  const Genotype& g;
+  const std::vector<LinearReactiveController::Row>& rows;
+  double scale(int i) const { return g.normalisation.scale[i]; }
+  double shift(int i) const { return g.normalisation.shift[i]; }
+  bool blending(double t_s) const { return g.gait_initiation && t_s < g.t_init_s; }
+  double t_init() const { return g.t_init_s; }
+  double row_sum(int n, const double* x, bool blending, double a) const {
+    const LinearReactiveController::Row& row = rows[n];
     double sum = 0.0;
     const std::size_t k_end = row.input.size();
     if (blending) {
@@ -47,16 +53,20 @@ void LinearReactiveController::compute(double t_s, std::span<const double> raw,
     } else {
       for (std::size_t k = 0; k < k_end; ++k) sum += row.walk[k] * x[row.input[k]];  // Eq. 5
     }
-    sum *= g_.output_scale;  // N m (torque) or rad (angle) per unit of network output
-    if (g_.output == OutputMode::angle) {
-      // Figure 3b: the sum is a desired angle; PD on the local angle, reference velocity 0
-      const double sgn = l.drive_sign[n];
-      sum = sgn * (g_.kp[n] * (sum - raw[l.local_angle[n]]) - g_.kd[n] * raw[l.local_rate[n]]);
-    }
-    torque[n] = sum;
+    return sum;
   }
-  // Eq. 6: isolate the upper body from the swing-hip actuator
-  for (const auto& [target, source] : l.isolated) torque[target] -= torque[source];
+  double output_scale() const { return g.output_scale; }
+  bool angle_output() const { return g.output == OutputMode::angle; }
+  double kp(int n) const { return g.kp[n]; }
+  double kd(int n) const { return g.kd[n]; }
+};
+
+}  // namespace
+
+void LinearReactiveController::compute(double t_s, std::span<const double> raw,
+                                       std::span<double> torque) const {
+  HWY_NAMESPACE::controller_compute_t<double>(g_.layout, SparseRows{g_, rows_}, t_s, raw.data(),
+                                              torque.data());
 }
 
 }  // namespace lrwalk::control

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "lrwalk/control/controller_lanes.hpp"
 #include "lrwalk/model2d/batch.hpp"
 #include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/trial/stepper.hpp"
@@ -61,47 +62,65 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
     l.stepper.reset();
     return false;
   };
-  std::vector<Lane*> running;
-  for (Lane& l : lane)
-    if (fill(l)) running.push_back(&l);
+  // the lanes' controllers, structure-of-arrays: slot k is lane[k]
+  control::ControllerLanes controllers(sensor_layout(), lanes);
+  const std::size_t stride = controllers.stride();
+  std::vector<std::size_t> running;  // the slots under way
+  for (std::size_t k = 0; k < lanes; ++k)
+    if (fill(lane[k])) {
+      controllers.set(k, *lane[k].setup.controller);
+      running.push_back(k);
+    }
 
   std::vector<const terrain::Profile*> grounds;
   std::vector<State2d> states;
   std::vector<Joint6> tau;
   std::vector<StepStatus> status;
   std::vector<ContactFlags> touching;
-  std::array<double, kNumNetworks2d> tau_net{};
+  std::vector<double> t_s(stride, 0.0), raw(kNumInputs2d * stride, 0.0),
+      tau_net(kNumNetworks2d * stride, 0.0);
+  std::array<double, kNumNetworks2d> tau_lane{};
   while (!running.empty()) {
-    // each lane's controller on its sensors (Eqs. 3, 5-7), then one step of all lanes together
+    // the lanes' controllers on their sensors together (Eqs. 3, 5-7), then one step of all
+    // lanes together
+    for (const std::size_t k : running) {
+      const Trial2dStepper& s = *lane[k].stepper;
+      t_s[k] = s.time_s();
+      for (int i = 0; i < kNumInputs2d; ++i) raw[i * stride + k] = s.raw_sensors()[i];
+    }
+    controllers.compute(target, t_s, raw, tau_net);
     const std::size_t m = running.size();
     grounds.resize(m);
     states.resize(m);
     tau.resize(m);
     status.resize(m);
     touching.resize(m);
-    for (std::size_t k = 0; k < m; ++k) {
-      Lane& l = *running[k];
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t k = running[j];
+      Lane& l = lane[k];
       Trial2dStepper& s = *l.stepper;
-      l.setup.controller->compute(s.time_s(), s.raw_sensors(), tau_net);
-      tau[k] = joint_torques(tau_net, s.roles());
-      s.begin_advance(tau[k]);
-      states[k] = s.state();
-      grounds[k] = &l.setup.ground;
+      for (int n = 0; n < kNumNetworks2d; ++n) tau_lane[n] = tau_net[n * stride + k];
+      tau[j] = joint_torques(tau_lane, s.roles());
+      s.begin_advance(tau[j]);
+      states[j] = s.state();
+      grounds[j] = &l.setup.ground;
     }
     step_batch(target, model, grounds, states, tau, physics.integrator, physics.joint_limits,
                status, {}, touching);
     // the rest of each lane's step; a lane whose trial ended takes the next one
     std::size_t kept = 0;
-    for (std::size_t k = 0; k < m; ++k) {
-      Lane& l = *running[k];
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t k = running[j];
+      Lane& l = lane[k];
       Trial2dStepper& s = *l.stepper;
       const bool goes_on =
-          s.end_advance(states[k], status[k], touching[k]) == EndReason::none && s.begin_step();
+          s.end_advance(states[j], status[j], touching[j]) == EndReason::none && s.begin_step();
       if (!goes_on) {
         out[l.index] = s.outcome();
         if (!fill(l)) continue;
+        controllers.set(k, *l.setup.controller);
       }
-      running[kept++] = &l;
+      running[kept++] = k;
     }
     running.resize(kept);
   }

@@ -26,13 +26,15 @@ class LinearReactiveController {
   WeightMatrix weights_at(double t_s) const;
   const Genotype& genotype() const { return g_; }
 
- private:
-  Genotype g_;
-  // per network, the connected inputs (sparse rows) with their walk and init weights
+  /// Per network, the connected inputs (sparse rows, in input order) with their walk and init
+  /// weights.
   struct Row {
     std::vector<int> input;
     std::vector<double> walk, init;
   };
+
+ private:
+  Genotype g_;
   std::vector<Row> rows_;
 };
 
