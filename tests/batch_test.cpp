@@ -1,6 +1,7 @@
 // The batched step (model2d/batch.hpp) against the scalar step: every walker of a batch, on every
 // compiled SIMD target, gets exactly step()'s bits (state, contacts, status, dynamics outputs)
-// from random starts on random terrains, under random torques, through stick, slip, touch-down,
+// (and the ankles' x after it) from random starts on random terrains (across their ends, on
+// one-point and empty profiles), under random torques, through stick, slip, touch-down,
 // lift-off, joint limits and divergence; the scenario is checked to have covered each of them.
 #include "lrwalk/model2d/batch.hpp"
 
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "lrwalk/core/rng.hpp"
+#include "lrwalk/model2d/kinematics.hpp"
 #include "lrwalk/terrain/generate2d.hpp"
 
 namespace lrwalk::model2d {
@@ -58,8 +60,8 @@ struct Coverage {
 
 // a walker near its standing pose, perturbed (joint angles beyond their limits, speeds that make
 // the feet slip or leave the ground) on its terrain
-State2d random_start(const Model2d& model, const terrain::Profile& ground, Rng& rng) {
-  const double x = rng.uniform(0.0, 3.0);
+State2d random_start(const Model2d& model, const terrain::Profile& ground, Rng& rng, double x0 = 0.0) {
+  const double x = x0 + rng.uniform(0.0, 3.0);
   State2d s = standing_state(model, x, ground.height(x));
   for (int i = kTorso; i < kNumCoords; ++i) s.q[i] += rng.uniform(-0.25, 0.25);
   s.q[kKneeL] += rng.uniform(-0.1, 0.3);  // often beyond the knee's limit (max 0)
@@ -73,17 +75,21 @@ void run_scenario(const core::SimdTarget& target, const IntegratorConfig& cfg, b
   const Model2d model = make_model(Human2dParams{});
   Rng rng(StreamPurpose::test, {12, static_cast<std::uint64_t>(walkers)});
   std::vector<terrain::Profile> terrains;
+  std::vector<double> start_x;  // walkers 4 and 9 start across the ends of their rough terrain
   for (int w = 0; w < walkers; ++w) {
     terrain::Terrain2dParams p;
     p.length_m = 8.0;
     p.flat_until_m = w % 3 == 0 ? 10.0 : 0.2;  // every third walker on level ground
     p.roughness_scale = 1.0 + w % 4;
-    terrains.push_back(terrain::profile_for_seed(p, 100 + static_cast<std::uint64_t>(w)));
+    if (w == 11) terrains.push_back(terrain::Profile::flat(0.03));  // one height
+    else if (w == 12) terrains.emplace_back();                      // no heights: y = 0
+    else terrains.push_back(terrain::profile_for_seed(p, 100 + static_cast<std::uint64_t>(w)));
+    start_x.push_back(w == 4 ? terrains.back().x_end_m() - 1.5 : w == 9 ? terrains.back().x0_m() - 1.5 : 0.0);
   }
   std::vector<const terrain::Profile*> grounds;
   for (const auto& t : terrains) grounds.push_back(&t);
   std::vector<State2d> scalar(static_cast<std::size_t>(walkers)), batched;
-  for (int w = 0; w < walkers; ++w) scalar[w] = random_start(model, terrains[w], rng);
+  for (int w = 0; w < walkers; ++w) scalar[w] = random_start(model, terrains[w], rng, start_x[w]);
   batched = scalar;
   std::vector<Joint6> tau(static_cast<std::size_t>(walkers));
   std::vector<StepStatus> status(scalar.size());
@@ -101,12 +107,16 @@ void run_scenario(const core::SimdTarget& target, const IntegratorConfig& cfg, b
       status[w] = st;
     }
     std::vector<StepStatus> batch_status(scalar.size());
-    step_batch(target, model, grounds, batched, tau, cfg, joint_limits, batch_status, ev_batched);
+    std::vector<AnklesX> ankles(scalar.size());
+    step_batch(target, model, grounds, batched, tau, cfg, joint_limits, batch_status, ev_batched, {},
+               ankles);
     for (int w = 0; w < walkers; ++w) {
       const std::string where = "step " + std::to_string(k) + " walker " + std::to_string(w);
       ASSERT_EQ(status[w], batch_status[w]) << where;
       expect_same(scalar[w], batched[w], where);
       expect_same(ev_scalar[w], ev_batched[w], where);
+      for (int side = 0; side < 2; ++side)
+        ASSERT_TRUE(same_bits(ankle_x_m(model, scalar[w].q, side), ankles[w][side])) << where;
       bool any_touch = false;
       for (int c = 0; c < kNumContactPoints; ++c) {
         const ContactPointResult& r = ev_scalar[w].contacts[c];
@@ -121,7 +131,7 @@ void run_scenario(const core::SimdTarget& target, const IntegratorConfig& cfg, b
       for (int j = 0; j < kNumJoints; ++j) cov.limits += ev_scalar[w].limit_torque_Nm[j] != 0.0;
       // a diverged or fallen walker starts again (in both copies), so that all go on moving
       if (status[w] == StepStatus::diverged || scalar[w].q[kY] < 0.5 || k % 400 == 399) {
-        scalar[w] = random_start(model, terrains[w], rng);
+        scalar[w] = random_start(model, terrains[w], rng, start_x[w]);
         batched[w] = scalar[w];
       }
     }

@@ -89,19 +89,15 @@ void scatter_eval(const EvalLanes& ev, std::size_t used, DynamicsEval* out) {
 void step_batch_target(const Model2d& model, const terrain::Profile* const* grounds,
                        State2d* states, const Joint6* torques, std::size_t n,
                        const IntegratorConfig& config, bool joint_limits, StepStatus* status,
-                       DynamicsEval* evals, ContactFlags* touching) {
+                       DynamicsEval* evals, ContactFlags* touching, AnklesX* ankle_x) {
   for (std::size_t base = 0; base < n; base += kLanes) {
     const std::size_t used = n - base < kLanes ? n - base : kLanes;
     State2d* s = states + base;
     // gather: lane i is walker base + i (the lanes beyond the end repeat the last walker; they
     // are computed like it and never written back but as its own bits)
-    LaneGrounds ground;
-    alignas(64) double max_height[kLanes];
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      ground.lane[i] = grounds[base + (i < used ? i : used - 1)];
-      max_height[i] = ground.lane[i]->max_height_m();
-    }
-    ground.max_height_m = load(max_height);
+    const terrain::Profile* lane_ground[kLanes];
+    for (std::size_t i = 0; i < kLanes; ++i) lane_ground[i] = grounds[base + (i < used ? i : used - 1)];
+    const LaneGrounds ground = lane_grounds(lane_ground);
     const LaneIndex walker = lane_index(used, stride_doubles<State2d>());
     StateLanes lanes;
     Lanes tau[kNumJoints];
@@ -139,6 +135,10 @@ void step_batch_target(const Model2d& model, const terrain::Profile* const* grou
       for (int cp = 0; cp < kNumContactPoints; ++cp)
         scatter_mask(ev.contacts[cp].touching, used,
                      [&](std::size_t i, bool v) { touching[base + i][cp] = v; });
+    if (ankle_x != nullptr)
+      for (int side = 0; side < 2; ++side)
+        scatter(ankle_x_t<Lanes>(model, lanes.q, side), used,
+                [&](std::size_t i, double v) { ankle_x[base + i][side] = v; });
   }
 }
 
@@ -149,6 +149,8 @@ HWY_AFTER_NAMESPACE();
 #include <stdexcept>
 #include <string>
 
+#include "lrwalk/model2d/kinematics.hpp"
+
 namespace lrwalk::model2d {
 
 HWY_EXPORT(step_batch_target);
@@ -157,10 +159,11 @@ void step_batch(const core::SimdTarget& target, const Model2d& model,
                 std::span<const terrain::Profile* const> grounds, std::span<State2d> states,
                 std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
                 std::span<StepStatus> status, std::span<DynamicsEval> evals,
-                std::span<ContactFlags> touching) {
+                std::span<ContactFlags> touching, std::span<AnklesX> ankle_x) {
   const std::size_t n = states.size();
   if (grounds.size() != n || torques.size() != n || status.size() != n ||
-      (!evals.empty() && evals.size() != n) || (!touching.empty() && touching.size() != n))
+      (!evals.empty() && evals.size() != n) || (!touching.empty() && touching.size() != n) ||
+      (!ankle_x.empty() && ankle_x.size() != n))
     throw std::invalid_argument("step_batch: spans of different sizes");
   for (const terrain::Profile* g : grounds)
     if (g == nullptr) throw std::invalid_argument("step_batch: a walker without ground");
@@ -172,13 +175,15 @@ void step_batch(const core::SimdTarget& target, const Model2d& model,
       if (!evals.empty()) evals[i] = ev;
       if (!touching.empty())
         for (int cp = 0; cp < kNumContactPoints; ++cp) touching[i][cp] = ev.contacts[cp].touching;
+      if (!ankle_x.empty()) ankle_x[i] = {ankle_x_m(model, states[i].q, 0), ankle_x_m(model, states[i].q, 1)};
     }
     return;
   }
   const auto fn = core::target_entry(HWY_DISPATCH_TABLE(step_batch_target), target.hwy_target);
   if (fn == nullptr) throw std::invalid_argument("step_batch: target " + target.name + " not compiled");
   fn(model, grounds.data(), states.data(), torques.data(), n, config, joint_limits, status.data(),
-     evals.empty() ? nullptr : evals.data(), touching.empty() ? nullptr : touching.data());
+     evals.empty() ? nullptr : evals.data(), touching.empty() ? nullptr : touching.data(),
+     ankle_x.empty() ? nullptr : ankle_x.data());
 }
 
 }  // namespace lrwalk::model2d

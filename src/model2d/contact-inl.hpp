@@ -10,6 +10,8 @@
 #endif
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "lrwalk/core/hwy_lanes-inl.hpp"
 #include "lrwalk/model2d/contact.hpp"
@@ -86,23 +88,57 @@ inline double ground_height(const terrain::Profile& g, double x, bool /*needed*/
 }
 inline double ground_max_height(const terrain::Profile& g) { return g.max_height_m(); }
 
-/// The grounds of kLanes walkers, one profile per lane.
+/// The grounds of kLanes walkers, one profile per lane, as the registers of Profile::at's
+/// arithmetic: lane i's x0, 1 / dx, last index and end heights, and the byte offset of its
+/// heights from a common base (gathered from, so that every lane looks up its own profile at
+/// once).
 struct LaneGrounds {
-  const terrain::Profile* lane[kLanes];
+  Lanes x0_m, inv_dx, last_u, front_m, back_m;
   Lanes max_height_m;  ///< per lane
+  const double* base;
+  hn::Vec<LaneIntTag> offset;  ///< bytes from base to lane i's heights
 };
-// looked up lane by lane where needed (elsewhere height 0, slope 0: unused)
-inline GroundOf<Lanes> ground_at(const LaneGrounds& g, Lanes x, LaneMask needed) {
-  alignas(64) double xs[kLanes], h[kLanes], s[kLanes];
-  store(x, xs);
-  const unsigned need = mask_bits(needed);
+// two zero heights: the base of the gathers, and the heights of a profile with fewer than two
+inline constexpr double kNoHeights[2] = {0.0, 0.0};
+/// The LaneGrounds of kLanes profiles (grounds[i] is lane i's, never null).
+inline LaneGrounds lane_grounds(const terrain::Profile* const* grounds) {
+  alignas(64) double x0[kLanes], inv_dx[kLanes], last_u[kLanes], front[kLanes], back[kLanes],
+      max_height[kLanes];
+  alignas(64) std::int64_t offset[kLanes];
+  const auto base = reinterpret_cast<std::uintptr_t>(kNoHeights);
   for (std::size_t i = 0; i < kLanes; ++i) {
-    const terrain::GroundPoint p =
-        (need >> i) & 1U ? g.lane[i]->at(xs[i]) : terrain::GroundPoint{0.0, 0.0};
-    h[i] = p.height_m;
-    s[i] = p.slope;
+    const terrain::Profile& g = *grounds[i];
+    const std::vector<double>& h = g.heights_m();
+    // the members of Profile (profile.cpp), recomputed as its constructor computes them
+    x0[i] = g.x0_m();
+    inv_dx[i] = 1.0 / g.dx_m();
+    last_u[i] = h.size() < 2 ? 0.0 : static_cast<double>(h.size() - 1);  // < 2: never inside
+    front[i] = h.empty() ? 0.0 : h.front();
+    back[i] = h.empty() ? 0.0 : h.back();
+    max_height[i] = g.max_height_m();
+    offset[i] = h.size() < 2 ? 0
+                             : static_cast<std::int64_t>(reinterpret_cast<std::uintptr_t>(h.data()) - base);
   }
-  return {load(h), load(s)};
+  return {load(x0),     load(inv_dx), load(last_u), load(front), load(back), load(max_height),
+          kNoHeights, hn::Load(LaneIntTag(), offset)};
+}
+// Profile::at in every lane, by the same operations (the segments gathered where needed;
+// elsewhere the values are meaningless and unused)
+inline GroundOf<Lanes> ground_at(const LaneGrounds& g, Lanes x, LaneMask needed) {
+  const Lanes u = (x - g.x0_m) * g.inv_dx;
+  const LaneMask after_start = u >= 0.0;  // false for NaN
+  const LaneMask inside = after_start && u < g.last_u;
+  const Lanes outside = select(after_start, g.back_m, g.front_m);
+  const LaneMask take = inside && needed;
+  if (!any_lane(take)) return {outside, Lanes(0.0)};
+  // 0 <= u < size - 1 where taken: the segment index k, truncated as by static_cast
+  const auto k = hn::ConvertTo(LaneIntTag(), select(take, u, Lanes(0.0)).v);
+  const Lanes f = u - Lanes(hn::ConvertTo(LaneTag(), k));
+  const auto at = hn::Add(g.offset, hn::ShiftLeft<3>(k));
+  const Lanes h0(hn::GatherOffset(LaneTag(), g.base, at));
+  const Lanes h1(hn::GatherOffset(LaneTag(), g.base, hn::Add(at, hn::Set(LaneIntTag(), 8))));
+  const Lanes rise = h1 - h0;
+  return {select(inside, h0 + f * rise, outside), select(take, rise * g.inv_dx, Lanes(0.0))};
 }
 inline Lanes ground_height(const LaneGrounds& g, Lanes x, LaneMask needed) {
   return ground_at(g, x, needed).height_m;

@@ -238,6 +238,16 @@ void back_substitute(const Ldlt3<T>& f, T (&z)[3]) {
 
 }  // namespace dynamics_detail
 
+/// The x of the ankle of leg `side` (0 left, 1 right) in every lane: hip x plus the horizontal
+/// projections of the thigh and the shank (kinematics.hpp's ankle_x_m is the double instance).
+template <class T, class Coords>
+T ankle_x_t(const Model2d& m, const Coords& q, int side) {
+  const int j = kHipL + 3 * side;
+  const T thigh = q[kTorso] + q[j], shank = thigh + q[j + 1];
+  return q[kX] + m.params.thigh.length_m * core::HWY_NAMESPACE::sin_cos(thigh).sin +
+         m.params.shank.length_m * core::HWY_NAMESPACE::sin_cos(shank).sin;
+}
+
 /// evaluate_dynamics (dynamics.hpp) for every lane: accelerations of (q, qd) under actuator
 /// torques (Joint6 order), gravity, joint limits and ground contact (ground == nullptr: no
 /// ground). Coords index like Vec9 (q[kX], ...), Torques like Joint6, ContactStates like the

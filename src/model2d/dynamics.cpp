@@ -1,6 +1,7 @@
 // evaluate_dynamics and the mass matrices: the double instantiation of the one kernel template
 // in dynamics-inl.hpp (the batched step instantiates the same template on SIMD lanes).
 #include "lrwalk/model2d/dynamics.hpp"
+#include "lrwalk/model2d/kinematics.hpp"
 
 #include <hwy/highway.h>
 
@@ -20,6 +21,10 @@ void evaluate_dynamics(const Model2d& m, const terrain::Profile* ground, const V
                        const DynamicsOptions& opt, DynamicsEval& out) {
   kernel::evaluate_dynamics_t<double>(m, ground, q, qd, actuator_torque, contact_state, commit,
                                       opt, out);
+}
+
+double ankle_x_m(const Model2d& m, const Vec9& q, int side) {
+  return kernel::ankle_x_t<double>(m, q, side);
 }
 
 Mat9 mass_matrix_absolute(const Model2d& m, const Vec9& p) {

@@ -77,6 +77,7 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
   std::vector<Joint6> tau;
   std::vector<StepStatus> status;
   std::vector<ContactFlags> touching;
+  std::vector<AnklesX> ankle_x;
   std::vector<double> t_s(stride, 0.0), raw(kNumInputs2d * stride, 0.0),
       tau_net(kNumNetworks2d * stride, 0.0);
   std::array<double, kNumNetworks2d> tau_lane{};
@@ -95,6 +96,7 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
     tau.resize(m);
     status.resize(m);
     touching.resize(m);
+    ankle_x.resize(m);
     for (std::size_t j = 0; j < m; ++j) {
       const std::size_t k = running[j];
       Lane& l = lane[k];
@@ -106,7 +108,7 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
       grounds[j] = &l.setup.ground;
     }
     step_batch(target, model, grounds, states, tau, physics.integrator, physics.joint_limits,
-               status, {}, touching);
+               status, {}, touching, ankle_x);
     // the rest of each lane's step; a lane whose trial ended takes the next one
     std::size_t kept = 0;
     for (std::size_t j = 0; j < m; ++j) {
@@ -114,7 +116,8 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
       Lane& l = lane[k];
       Trial2dStepper& s = *l.stepper;
       const bool goes_on =
-          s.end_advance(states[j], status[j], touching[j]) == EndReason::none && s.begin_step();
+          s.end_advance(states[j], status[j], touching[j]) == EndReason::none &&
+          s.begin_step(ankle_x[j]);
       if (!goes_on) {
         out[l.index] = s.outcome();
         if (!fill(l)) continue;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "lrwalk/core/sincos.hpp"
+#include "lrwalk/model2d/kinematics.hpp"
 
 namespace lrwalk::trial {
 
@@ -28,18 +28,17 @@ const control::ChannelLayout& sensor_layout() {
 
 FootContacts foot_contacts(const Model2d& model, const Vec9& q,
                            const std::array<ContactPointResult, kNumContactPoints>& c) {
+  return foot_contacts({c[kHeelL].touching, c[kToeL].touching, c[kHeelR].touching, c[kToeR].touching},
+                       {ankle_x_m(model, q, 0), ankle_x_m(model, q, 1)});
+}
+
+FootContacts foot_contacts(const std::array<bool, kNumContactPoints>& touching,
+                           const std::array<double, 2>& ankle_x_m) {
   FootContacts f;
-  f.left = c[kHeelL].touching || c[kToeL].touching;
-  f.right = c[kHeelR].touching || c[kToeR].touching;
-  // ankle x = hip x + thigh and shank projections
-  const auto& p = model.params;
-  for (int side = 0; side < 2; ++side) {
-    const int j = kHipL + 3 * side;
-    const double thigh = q[kTorso] + q[j], shank = thigh + q[j + 1];
-    const double x = q[kX] + p.thigh.length_m * core::sin_cos(thigh).sin +
-                     p.shank.length_m * core::sin_cos(shank).sin;
-    (side == 0 ? f.left_ankle_x_m : f.right_ankle_x_m) = x;
-  }
+  f.left = touching[kHeelL] || touching[kToeL];
+  f.right = touching[kHeelR] || touching[kToeR];
+  f.left_ankle_x_m = ankle_x_m[0];
+  f.right_ankle_x_m = ankle_x_m[1];
   return f;
 }
 

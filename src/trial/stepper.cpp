@@ -5,6 +5,7 @@
 
 #include "lrwalk/core/sincos.hpp"
 #include "lrwalk/model2d/integrator.hpp"
+#include "lrwalk/model2d/kinematics.hpp"
 
 namespace lrwalk::trial {
 
@@ -58,8 +59,13 @@ Trial2dStepper::Trial2dStepper(const Model2d& model, const terrain::Profile& gro
 
 bool Trial2dStepper::begin_step() {
   if (ended()) return false;
+  return begin_step({ankle_x_m(model_, s_.q, 0), ankle_x_m(model_, s_.q, 1)});
+}
+
+bool Trial2dStepper::begin_step(const std::array<double, 2>& ankle_x) {
+  if (ended()) return false;
   // roles from the contacts of the last step (at the first step: of the initial state)
-  fc_ = foot_contacts(model_, s_.q, ev_.contacts);
+  fc_ = foot_contacts(touching(), ankle_x);
   roles_ = control::assign_roles(fc_.left, fc_.right, fc_.left_ankle_x_m, fc_.right_ankle_x_m,
                                  stance_);
   if (roles_.flight) {  // Section 2.4: a flight phase is a fall (after the grace, if any)

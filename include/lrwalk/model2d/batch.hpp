@@ -19,13 +19,15 @@ namespace lrwalk::model2d {
 /// per instruction, each exactly as step(model, grounds[i], states[i], torques[i], config,
 /// joint_limits, &evals[i]) would. status[i] receives its StepStatus; evals (empty: not wanted)
 /// the dynamics at the start of its step, touching (empty: not wanted) just which contact points
-/// those dynamics found touching. rk4 (validation only) is stepped walker by walker. All spans
-/// given have the same size.
+/// those dynamics found touching; ankle_x (empty: not wanted) ankle_x_m (kinematics.hpp) of legs 0
+/// and 1 in the stepped state. rk4 (validation only) is stepped walker by walker. All spans given
+/// have the same size.
 using ContactFlags = std::array<bool, kNumContactPoints>;
+using AnklesX = std::array<double, 2>;
 void step_batch(const core::SimdTarget& target, const Model2d& model,
                 std::span<const terrain::Profile* const> grounds, std::span<State2d> states,
                 std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
                 std::span<StepStatus> status, std::span<DynamicsEval> evals = {},
-                std::span<ContactFlags> touching = {});
+                std::span<ContactFlags> touching = {}, std::span<AnklesX> ankle_x = {});
 
 }  // namespace lrwalk::model2d

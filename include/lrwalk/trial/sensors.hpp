@@ -35,6 +35,10 @@ struct FootContacts {
 FootContacts foot_contacts(
     const model2d::Model2d& model, const model2d::Vec9& q,
     const std::array<model2d::ContactPointResult, model2d::kNumContactPoints>& contacts);
+/// The same from the touching flags (heel_l, toe_l, heel_r, toe_r) and the ankles' x
+/// (model2d::ankle_x_m of legs 0 and 1; the batched step computes them on its lanes).
+FootContacts foot_contacts(const std::array<bool, model2d::kNumContactPoints>& touching,
+                           const std::array<double, 2>& ankle_x_m);
 
 /// Raw sensor values (kNumInputs2d, layout order) of state (q, qd) with the given roles.
 void sense(const model2d::Vec9& q, const model2d::Vec9& qd, const control::Roles& roles, std::span<double> raw);

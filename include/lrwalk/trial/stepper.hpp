@@ -27,6 +27,9 @@ class Trial2dStepper {
   /// the raw sensor values under them. False when the trial has ended (then or before: a flight
   /// phase ends it here).
   bool begin_step();
+  /// begin_step() with the ankles' x of state() given (model2d::ankle_x_m of legs 0 and 1, as
+  /// the batched step computes them on its lanes: the same bits).
+  bool begin_step(const std::array<double, 2>& ankle_x_m);
   /// Ends the step begun by begin_step with these actuator torques (Joint6 order, N m): one
   /// integrator step, the accounting (Eq. 4, Section 3.3), the fall rules and the normal ends.
   /// Returns why the trial ended, EndReason::none while it goes on.
