@@ -5,7 +5,6 @@
 #include "lrwalk/core/config.hpp"
 #include "lrwalk/model2d/model.hpp"
 #include "lrwalk/terrain/generate2d.hpp"
-#include "lrwalk/trial/evaluate.hpp"
 #include "lrwalk/trial/runner2d.hpp"
 
 namespace lrwalk::trial3d {
@@ -53,11 +52,8 @@ trial::TrialOutcome run_eval_task(const EvalTrial& trial, const trial::EvalTask&
       *write_ground = [field](const std::string& path) { terrain::write_heightfield_csv(field, path); };
     return run_trial3d(controller, field, cfg, sink3d);
   }
-  // the 2D runner's ground and trial (parallel/evaluator.cpp), alone
-  terrain::Terrain2dParams params = trial::trial_terrain_params(trial.cfg2d);
-  params.roughness_scale *= task.roughness;
-  Rng rng = trial::task_terrain_rng(task);
-  const terrain::Profile ground = terrain::generate_profile(params, rng);
+  // the 2D runner's ground and trial (trial/runner2d.hpp), alone
+  const terrain::Profile ground = trial::task_profile(trial.cfg2d, task);
   if (write_ground)
     *write_ground = [ground](const std::string& path) { terrain::write_profile_csv(ground, path); };
   trial::TrialConfig cfg = trial.cfg2d;

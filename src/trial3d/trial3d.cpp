@@ -6,6 +6,7 @@
 
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/terrain/presets.hpp"
+#include "lrwalk/trial/walker_runner.hpp"
 #include "lrwalk/trial3d/fall_cause.hpp"
 #include "lrwalk/trial3d/sensors.hpp"
 
@@ -218,42 +219,37 @@ TrialOutcome run_trial3d(const control::LinearReactiveController& controller,
 
 namespace {
 
-// the ground of a task: the preset's generator at the task's roughness, on the task's stream
-terrain::Heightfield ground_of(terrain::Terrain3dParams p, const trial::EvalTask& task) {
-  p.scale *= task.roughness;
-  Rng rng = trial::task_terrain_rng(task);
-  return terrain::generate_heightfield(p, rng);
-}
-
-class Trial3dRunner final : public trial::TrialRunner {
- public:
-  Trial3dRunner(const Trial3dConfig& c, const std::vector<std::string>& extra) : config_(c) {
-    names_.push_back(c.terrain.preset);
-    names_.insert(names_.end(), extra.begin(), extra.end());
-    for (const auto& name : names_) terrains_.push_back(trial_terrain_params(c, name));
+// the 3D walker's terrains for the runner template: heightfields (terrain/generate3d.hpp)
+struct Flame {
+  using Config = Trial3dConfig;
+  using TerrainParams = terrain::Terrain3dParams;
+  using Ground = terrain::Heightfield;
+  static TerrainParams terrain_params(const Config& c, const std::string& preset) {
+    return trial_terrain_params(c, preset);
   }
+  static Ground generate(TerrainParams p, double roughness, Rng& rng) {
+    p.scale *= roughness;
+    return terrain::generate_heightfield(p, rng);
+  }
+  static const control::ChannelLayout& layout() { return sensor_layout(); }
+};
+
+class Trial3dRunner final : public trial::WalkerRunner<Flame> {
+ public:
+  using WalkerRunner::WalkerRunner;
   TrialOutcome run(const trial::EvalTask& t) const override {
-    const terrain::Heightfield ground = ground_of(terrains_.at(static_cast<std::size_t>(t.terrain)), t);
-    Trial3dConfig cfg = config_;
-    cfg.torque_budget_Nms = t.torque_budget_Nms;
+    const terrain::Heightfield ground = task_ground(t);
     const control::LinearReactiveController controller(*t.genotype);
-    return run_trial3d(controller, ground, cfg);
+    return run_trial3d(controller, ground, task_config(t));
   }
   void prepare_thread() const override { model3d::ode_thread_init(); }
-  std::vector<std::string> terrain_names() const override { return names_; }
-  const control::ChannelLayout& layout() const override { return sensor_layout(); }
-
- private:
-  Trial3dConfig config_;
-  std::vector<std::string> names_;
-  std::vector<terrain::Terrain3dParams> terrains_;
 };
 
 }  // namespace
 
 terrain::Heightfield task_heightfield(const Trial3dConfig& config, const std::string& preset,
                                       const trial::EvalTask& task) {
-  return ground_of(trial_terrain_params(config, preset), task);
+  return trial::task_ground<Flame>(trial_terrain_params(config, preset), task);
 }
 
 std::shared_ptr<const trial::TrialRunner> make_trial3d_runner(
