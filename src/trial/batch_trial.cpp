@@ -81,7 +81,31 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
   std::vector<double> t_s(stride, 0.0), raw(kNumInputs2d * stride, 0.0),
       tau_net(kNumNetworks2d * stride, 0.0);
   std::array<double, kNumNetworks2d> tau_lane{};
+  // a slot whose trial ended: its outcome, and the next pending trial; false when none is left
+  const auto goes_on_after_end = [&](std::size_t k) {
+    Lane& l = lane[k];
+    out[l.index] = l.stepper->outcome();
+    if (!fill(l)) return false;
+    controllers.set(k, *l.setup.controller);
+    return true;
+  };
   while (!running.empty()) {
+    const std::size_t m = running.size();
+    if (2 * m < target.lanes) {
+      // the batch's tail: one register step costs about as much as a third of its lanes'
+      // scalar steps (BM_WalkerStep), so fewer than half the lanes go on one by one, by
+      // run_trial's own loop (the same bits either way)
+      std::size_t kept = 0;
+      for (const std::size_t k : running) {
+        Trial2dStepper& s = *lane[k].stepper;
+        lane[k].setup.controller->compute(s.time_s(), s.raw_sensors(), tau_lane);
+        const bool goes_on =
+            s.advance(joint_torques(tau_lane, s.roles())) == EndReason::none && s.begin_step();
+        if (goes_on || goes_on_after_end(k)) running[kept++] = k;
+      }
+      running.resize(kept);
+      continue;
+    }
     // the lanes' controllers on their sensors together (Eqs. 3, 5-7), then one step of all
     // lanes together
     for (const std::size_t k : running) {
@@ -90,7 +114,6 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
       for (int i = 0; i < kNumInputs2d; ++i) raw[i * stride + k] = s.raw_sensors()[i];
     }
     controllers.compute(target, t_s, raw, tau_net);
-    const std::size_t m = running.size();
     grounds.resize(m);
     states.resize(m);
     tau.resize(m);
@@ -113,17 +136,11 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
     std::size_t kept = 0;
     for (std::size_t j = 0; j < m; ++j) {
       const std::size_t k = running[j];
-      Lane& l = lane[k];
-      Trial2dStepper& s = *l.stepper;
+      Trial2dStepper& s = *lane[k].stepper;
       const bool goes_on =
           s.end_advance(states[j], status[j], touching[j]) == EndReason::none &&
           s.begin_step(ankle_x[j]);
-      if (!goes_on) {
-        out[l.index] = s.outcome();
-        if (!fill(l)) continue;
-        controllers.set(k, *l.setup.controller);
-      }
-      running[kept++] = k;
+      if (goes_on || goes_on_after_end(k)) running[kept++] = k;
     }
     running.resize(kept);
   }

@@ -3,7 +3,9 @@
 // accounting and end condition (a Trial2dStepper each, the scalar trial's own code); only the
 // integrator step of all running lanes is taken together (model2d::step_batch, the same bits as
 // model2d::step). A lane whose trial ends takes the next pending trial, so lanes stay busy while
-// trial lengths differ. Every outcome is bitwise the outcome of run_trial for that trial.
+// trial lengths differ; at the batch's end, when fewer than half the lanes still run, they go on
+// one by one (run_trial's own loop: a register step costs about a third of its lanes' scalar
+// steps). Every outcome is bitwise the outcome of run_trial for that trial.
 #pragma once
 
 #include <functional>
