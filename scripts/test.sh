@@ -29,7 +29,8 @@ phase ctest ctest --output-on-failure -j "$(nproc)" --timeout 600
 # checkpoint), trials one at a time and batched on every SIMD target, the evolution's operators,
 # checkpoint and resume, the MPI evaluator without MPI. Left out: the tests that run the lrwalk
 # binary (not built here; they run on the main build) and the slow 3D trials and long evolutions
-# the main build runs on the same code.
+# the main build runs on the same code. The SIMD kernels are compiled there for AVX-512, AVX2 and
+# SSE4, not SSSE3 (one target fewer per kernel file; the main build tests all four).
 if [ "${CI:-}" = "true" ]; then
   san="$build-sanitize"
   files="loaders_property;config;shipped_configs;shipped_genotypes;genotype*;simulation;trial;trial3d"
@@ -37,6 +38,7 @@ if [ "${CI:-}" = "true" ]; then
   files+=";tournament;rsil;mpi;work_queue;mpi_liveness;terrain;terrain3d;model3d"
   cmake -S "$here" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
     -DLRWALK_SANITIZE=ON -DLRWALK_MPI=OFF -DLRWALK_BUILD_BENCHMARKS=OFF -DLRWALK_PYTHON=OFF \
+    -DCMAKE_CXX_FLAGS="-DHWY_DISABLED_TARGETS=HWY_SSSE3" \
     -DLRWALK_TEST_FILES="$files" > /dev/null
   phase "sanitizer build" ninja -C "$san" lrwalk_tests > /dev/null
   only='LoadersProperty.*:Config.*:Shipped*:Genotype*:GeneLayout.*:Mask.*:MaskFile.*:Normalisation.*'

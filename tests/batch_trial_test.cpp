@@ -1,6 +1,7 @@
 // Batched 2D trials (trial/batch_trial.hpp) against the scalar trial: on random genotypes (a
 // shipped walker with noise: some walk, some fall at once, some slip or stall) on random terrains,
-// every outcome equals run_trial's bit for bit, for every compiled SIMD target and lane count;
+// every outcome equals run_trial's bit for bit, for every compiled SIMD target and lane count and
+// with two threads' batches sharing one queue of trials;
 // the 2D runner and the evaluators give the same outcomes with simd auto and off, on 1 and 2
 // threads; and the config key takes only auto and off.
 #include "lrwalk/trial/batch_trial.hpp"
@@ -8,11 +9,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <atomic>
 #include <bit>
 #include <cstdlib>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -93,6 +96,14 @@ TEST(BatchTrial, EveryTrialGetsRunTrialsBitsOnEveryTargetAndLaneCount) {
         expect_same(expected[i], out[i],
                     core::describe(t) + ", " + std::to_string(lanes) + " lanes, trial " + std::to_string(i));
     }
+    // two threads' batches taking the trials from one shared queue (TrialRunner::run_shared)
+    std::vector<TrialOutcome> out(genotypes.size());
+    std::atomic<std::size_t> next{0};
+    std::thread other([&] { run_trials_batched(t, t.lanes, model, cfg, source, out, next); });
+    run_trials_batched(t, t.lanes, model, cfg, source, out, next);
+    other.join();
+    for (std::size_t i = 0; i < out.size(); ++i)
+      expect_same(expected[i], out[i], core::describe(t) + ", two shared queues, trial " + std::to_string(i));
   }
 }
 

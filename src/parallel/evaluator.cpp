@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <memory>
 
@@ -28,30 +29,23 @@ class OpenMpEvaluator final : public Evaluator {
 
 void run_tasks_openmp(const TrialRunner& runner, std::span<const EvalTask> tasks,
                       std::span<trial::TrialOutcome> out, int threads) {
-  // chunks of consecutive tasks, taken by the threads as they come free; each chunk is one
-  // run_batch (its trials share SIMD lanes, a finished lane taking the chunk's next trial; about
-  // four chunks per thread balance the load). Outcomes do not depend on the chunking: every
-  // trial is a pure function of its task. A one-lane runner gets one task at a time.
-  const auto n = static_cast<long long>(tasks.size());
-  const auto lanes = static_cast<long long>(runner.lanes());
-  const long long chunk =
-      lanes <= 1 ? 1 : std::max(2 * lanes, (n + 4LL * threads - 1) / (4LL * threads));
-  const long long n_chunks = (n + chunk - 1) / chunk;
+  // one queue of tasks shared by the threads: each takes the next pending task as it (for the
+  // 2D runner: one of its SIMD lanes) comes free (TrialRunner::run_shared), so only the end of
+  // the batch leaves lanes idle. Outcomes do not depend on who ran what: every trial is a pure
+  // function of its task, stored by index.
+  std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
 #pragma omp parallel num_threads(threads)
   {
-    runner.prepare_thread();
-#pragma omp for schedule(dynamic, 1)
-    for (long long c = 0; c < n_chunks; ++c) {
-      try {
-        const auto first = static_cast<std::size_t>(c * chunk);
-        const auto count = static_cast<std::size_t>(std::min(chunk, n - c * chunk));
-        runner.run_batch(tasks.subspan(first, count), out.subspan(first, count));
-      } catch (...) {
-        // exceptions must not leave an OpenMP region; keep the first and rethrow after it
+    try {
+      runner.prepare_thread();
+      runner.run_shared(tasks, out, next);
+    } catch (...) {
+      // exceptions must not leave an OpenMP region; keep the first, stop the others' taking
+      // and rethrow after it
+      next = tasks.size();
 #pragma omp critical(lrwalk_run_tasks_failure)
-        if (!failure) failure = std::current_exception();
-      }
+      if (!failure) failure = std::current_exception();
     }
   }
   if (failure) std::rethrow_exception(failure);

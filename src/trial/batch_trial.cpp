@@ -40,16 +40,22 @@ void check_2d_controller(const control::LinearReactiveController& controller) {
 void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const Model2d& model,
                         const TrialConfig& physics, const TrialSource& source,
                         std::span<TrialOutcome> out) {
+  std::atomic<std::size_t> next{0};
+  run_trials_batched(target, lanes, model, physics, source, out, next);
+}
+
+void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const Model2d& model,
+                        const TrialConfig& physics, const TrialSource& source,
+                        std::span<TrialOutcome> out, std::atomic<std::size_t>& next) {
   if (lanes == 0) throw std::invalid_argument("run_trials_batched: no lanes");
   const std::size_t n = out.size();
   std::vector<Lane> lane(lanes);  // never resized: the steppers refer to their lane's setup
-  std::size_t next = 0;
   // starts the next pending trials in a lane until one is under way (begin_step done); false
   // when none is left. A trial that ends before its first step (a flight start) is recorded.
   const auto fill = [&](Lane& l) {
     l.stepper.reset();
-    while (next < n) {
-      l.index = next++;
+    for (std::size_t i = next++; i < n; i = next++) {
+      l.index = i;
       source(l.index, l.setup);
       check_2d_controller(*l.setup.controller);
       if (!same_physics(l.setup.config, physics))

@@ -43,6 +43,12 @@ class Trial2dRunner final : public WalkerRunner<Planar> {
     run_trials_batched(*simd_, simd_->lanes, model_, config(),
                        [&](std::size_t i, TrialSetup& s) { prepare(tasks[i], s); }, out);
   }
+  void run_shared(std::span<const EvalTask> tasks, std::span<TrialOutcome> out,
+                  std::atomic<std::size_t>& next) const override {
+    if (!simd_) return TrialRunner::run_shared(tasks, out, next);
+    run_trials_batched(*simd_, simd_->lanes, model_, config(),
+                       [&](std::size_t i, TrialSetup& s) { prepare(tasks[i], s); }, out, next);
+  }
   std::string kernel() const override { return simd_ ? core::describe(*simd_) : "scalar"; }
   std::size_t lanes() const override { return simd_ ? simd_->lanes : 1; }
 
@@ -55,7 +61,7 @@ class Trial2dRunner final : public WalkerRunner<Planar> {
     s.controller.emplace(*t.genotype);
   }
 
-  // the SIMD kernel of run_batch (none: simd off)
+  // the SIMD kernel of run_batch and run_shared (none: simd off)
   std::optional<core::SimdTarget> simd_ =
       config().simd == SimdMode::off ? std::nullopt : std::optional(core::best_simd_target());
   model2d::Model2d model_;

@@ -1,13 +1,15 @@
 // 2D trials run several at once on SIMD lanes, with lane refill (docs/ARCHITECTURE.md, "SIMD
 // lanes"). Each lane is one trial of its own: its genotype's controller, its terrain, its roles,
-// accounting and end condition (a Trial2dStepper each, the scalar trial's own code); only the
-// integrator step of all running lanes is taken together (model2d::step_batch, the same bits as
-// model2d::step). A lane whose trial ends takes the next pending trial, so lanes stay busy while
+// accounting and end condition (a Trial2dStepper each, the scalar trial's own code); the
+// controllers (control::ControllerLanes, compute()'s bits) and the integrator step
+// (model2d::step_batch, step()'s bits) of all running lanes are taken together. A lane whose trial ends takes the next pending trial, so lanes stay busy while
 // trial lengths differ; at the batch's end, when fewer than half the lanes still run, they go on
 // one by one (run_trial's own loop: a register step costs about a third of its lanes' scalar
 // steps). Every outcome is bitwise the outcome of run_trial for that trial.
 #pragma once
 
+#include <atomic>
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <span>
@@ -36,6 +38,13 @@ using TrialSource = std::function<void(std::size_t index, TrialSetup& setup)>;
 void run_trials_batched(const core::SimdTarget& target, std::size_t lanes,
                         const model2d::Model2d& model, const TrialConfig& physics,
                         const TrialSource& source, std::span<TrialOutcome> out);
+/// The same for the trials taken from `next` (next++ until it reaches out.size()), so that
+/// several threads' batches share one queue of trials (TrialRunner::run_shared); `source` is
+/// called once per trial taken, in the order taken.
+void run_trials_batched(const core::SimdTarget& target, std::size_t lanes,
+                        const model2d::Model2d& model, const TrialConfig& physics,
+                        const TrialSource& source, std::span<TrialOutcome> out,
+                        std::atomic<std::size_t>& next);
 
 /// The 2D layout check of run_trial: throws std::invalid_argument when the controller's layout
 /// is not the 2D walker's.

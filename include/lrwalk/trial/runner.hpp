@@ -7,6 +7,8 @@
 #pragma once
 
 #include <array>
+#include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -55,6 +57,14 @@ class TrialRunner {
   /// runner steps them on SIMD lanes unless its config says `simd: off`). Default: one by one.
   virtual void run_batch(std::span<const EvalTask> tasks, std::span<TrialOutcome> out) const {
     for (std::size_t i = 0; i < tasks.size(); ++i) out[i] = run(tasks[i]);
+  }
+  /// out[i] = run(tasks[i]) for the tasks i this call takes from `next` (next++ until it reaches
+  /// tasks.size()): several threads share one counter, each taking the next pending task as it
+  /// comes free (the 2D runner: as one of its SIMD lanes comes free), so that only the end of
+  /// the whole batch leaves lanes idle. Default: one by one.
+  virtual void run_shared(std::span<const EvalTask> tasks, std::span<TrialOutcome> out,
+                          std::atomic<std::size_t>& next) const {
+    for (std::size_t i = next++; i < tasks.size(); i = next++) out[i] = run(tasks[i]);
   }
   /// The kernel run_batch uses, for --version and progress lines ("scalar" when none).
   virtual std::string kernel() const { return "scalar"; }
