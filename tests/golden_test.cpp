@@ -67,17 +67,25 @@ TEST(Golden, ShippedPaper2dLpdWinners) {
   }
 }
 
-// lrwalk eval configs/genotypes/paper2d/fil_best.yaml -n 3 --seed 5 --set torque_budget=1000: the
-// shipped FIL walker (session 4, docs/REPRODUCTION.md E8)
-TEST(Golden, ShippedPaper2dFilBest) {
-  const Golden golden[] = {
+// lrwalk eval configs/genotypes/paper2d/<file> -n 3 --seed 5 --set torque_budget=1000: the shipped
+// FIL walkers: fil_best.yaml (session 4, docs/REPRODUCTION.md E8) and the FIL winner of the paper
+// pipeline, seed 2 (session 6: 500 LPD + 3000 FIL generations)
+TEST(Golden, ShippedPaper2dFilWalkers) {
+  const Golden best[] = {
       {13.799560694264862, 1000.0145391243848, 8.70920000000638, trial::EndReason::budget},
       {14.479014629037259, 1000.0014424708825, 9.176400000005291, trial::EndReason::budget},
       {14.3571770900209, 1000.0255951340731, 9.160400000005328, trial::EndReason::budget}};
-  const auto g = walker::load_genotype(kRoot + "/configs/genotypes/paper2d/fil_best.yaml");
+  const Golden seed2[] = {
+      {14.08137258506776, 821.3810110164525, 8.31900000000729, trial::EndReason::flight},
+      {3.0891510177654027, 188.49059245163866, 2.3269999999997766, trial::EndReason::flight},
+      {20.109010580610477, 1000.0033157893248, 12.015199999998675, trial::EndReason::budget}};
   const auto cfg = trial::load_trial_config("", {"torque_budget=1000"});
-  const auto out = trial::evaluate_on_terrains(g, cfg, 5, 3, 2);
-  for (int i = 0; i < 3; ++i) expect_golden(out[static_cast<std::size_t>(i)], golden[i], i);
+  for (const auto& [file, golden] : {std::pair{"fil_best.yaml", best}, std::pair{"fil_seed2.yaml", seed2}}) {
+    SCOPED_TRACE(file);
+    const auto g = walker::load_genotype(kRoot + "/configs/genotypes/paper2d/" + file);
+    const auto out = trial::evaluate_on_terrains(g, cfg, 5, 3, 2);
+    for (int i = 0; i < 3; ++i) expect_golden(out[static_cast<std::size_t>(i)], golden[i], i);
+  }
 }
 
 // lrwalk eval configs/genotypes/flame_lpd.yaml -c configs/trial/paper3d.yaml -n 3 --seed 5
