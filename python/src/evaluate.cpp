@@ -44,6 +44,14 @@ std::vector<TrialOutcome> run(const EvalTrial& et, const std::vector<parallel::E
   return out;
 }
 
+/// The names of an enum's codes in code order (enum_names' order), for the columns' code lists.
+template <class Enum>
+std::vector<std::string> code_names(Enum e) {
+  std::vector<std::string> names;
+  for (const auto& [code, name] : enum_names(e)) names.push_back(name);
+  return names;
+}
+
 }  // namespace
 
 nb::dict outcome_columns(const std::vector<TrialOutcome>& outcomes) {
@@ -92,19 +100,9 @@ nb::dict outcome_columns(const std::vector<TrialOutcome>& outcomes) {
 }
 
 void bind_evaluate(nb::module_& m) {
-  m.def("end_reason_names",
-        [] {
-          std::vector<std::string> names;
-          for (const auto& [reason, name] : enum_names(trial::EndReason{})) names.push_back(name);
-          return names;
-        },
+  m.def("end_reason_names", [] { return code_names(trial::EndReason{}); },
         "The names of the end_reason codes (trial::EndReason order).");
-  m.def("fall_cause_names",
-        [] {
-          std::vector<std::string> names;
-          for (const auto& [cause, name] : enum_names(trial::FallCause{})) names.push_back(name);
-          return names;
-        },
+  m.def("fall_cause_names", [] { return code_names(trial::FallCause{}); },
         "The names of the fall_cause codes (trial::FallCause order).");
 
   m.def("evaluate",

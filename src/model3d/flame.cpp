@@ -519,7 +519,7 @@ void FlameWorld::body_poses(std::array<Vec3, kNumBodies>& position,
   if (m.p.one_body_pelvis) {
     // the hip links' centres on the one pelvis body
     dVector3 x;
-    for (const auto [b, y] : {std::pair{kHipLinkL, 0.25}, std::pair{kHipLinkR, -0.25}}) {
+    for (const auto& [b, y] : {std::pair{kHipLinkL, 0.25}, std::pair{kHipLinkR, -0.25}}) {
       dBodyGetRelPointPos(m.body[b], 0, y * m.p.pelvis_width_m, 0, x);
       position[static_cast<std::size_t>(b)] = vec(x);
     }
