@@ -112,8 +112,10 @@ def audit(path: str, a) -> None:
     power = {(j, s): d[f"tau_{j}_{s}"] * d[f"qd_{j}_{s}"] for j in JOINTS for s in "lr"}
     positive = sum(np.maximum(p, 0) for p in power.values())
     net_power = sum(power.values())
-    limit_power = sum(limit_torque(d[f"q_{j}_{s}"], d[f"qd_{j}_{s}"], m[f"{j}_limit"])
-                      * d[f"qd_{j}_{s}"] for j in JOINTS for s in "lr")
+    limit = {(j, s): limit_torque(d[f"q_{j}_{s}"], d[f"qd_{j}_{s}"], m[f"{j}_limit"]) * d[f"qd_{j}_{s}"]
+             for j in JOINTS for s in "lr"}
+    limit_power = sum(limit.values())
+    steady = np.arange(len(t)) >= i0
     weight_dist = mass * GRAVITY_MPS2 * dist
     print(f"{path}: {t[i0]:.2f}-{t[-1]:.2f} s, {dist:.2f} m (sample interval {dt * 1e3:.2f} ms)")
     if i0 > 0:
@@ -122,16 +124,15 @@ def audit(path: str, a) -> None:
     for j in JOINTS:
         for role in ("stance", "swing"):
             pos = neg = lim = single = dbl = 0.0
-            for k, s in enumerate("lr"):
-                mine = ((left if k == 0 else ~left) if role == "stance" else (~left if k == 0 else left))
-                mine = mine & (np.arange(len(t)) >= i0)
+            for s in "lr":
+                stance = left if s == "l" else ~left
+                mine = (stance if role == "stance" else ~stance) & steady
                 p = power[(j, s)]
                 pos += float(np.maximum(p, 0)[mine].sum() * dt)
                 neg += float(np.minimum(p, 0)[mine].sum() * dt)
                 single += float(np.maximum(p, 0)[mine & ~double].sum() * dt)
                 dbl += float(np.maximum(p, 0)[mine & double].sum() * dt)
-                lp = limit_torque(d[f"q_{j}_{s}"], d[f"qd_{j}_{s}"], m[f"{j}_limit"]) * d[f"qd_{j}_{s}"]
-                lim += float(lp[mine].sum() * dt)
+                lim += float(limit[(j, s)][mine].sum() * dt)
             phase = f"   (single {single:6.0f} J, double {dbl:6.0f} J)" if a.by_phase else ""
             print(f"  {j:5s} {role:6s}  actuator +{pos:7.0f} J {neg:7.0f} J   limits {lim:7.0f} J{phase}")
     print(f"  C_mt {positive[sel].sum() * dt / weight_dist:.3f} (per-joint positive work); "
@@ -158,7 +159,8 @@ def balance(d, m, dt, i0, dist, net_power, limit_power, positive) -> None:
         w = np.gradient(np.unwrap(angle), dt)
         energy += 0.5 * mass * (v ** 2).sum(axis=1) + 0.5 * inertia * w ** 2 + mass * GRAVITY_MPS2 * p[:, 1]
         com += mass * p
-    com /= sum(b[2] for b in parts)
+    mass = sum(b[2] for b in parts)
+    com /= mass
     contact_power = np.gradient(energy, dt) - net_power - limit_power
     sel = slice(i0, None)
     actuator_J = net_power[sel].sum() * dt
@@ -186,14 +188,10 @@ def balance(d, m, dt, i0, dist, net_power, limit_power, positive) -> None:
     heel = heel[heel + window < len(d["t"])]
     if len(heel):
         b, e = heel, heel + window
-        print(f"    {len(heel)} heel strikes: COM {speed[b].mean():.2f} m/s at {heel_deg(heading[b])} before, "
-              f"{speed[e].mean():.2f} m/s at {heel_deg(heading[e])} {STRIKE_WINDOW_S * 1e3:.0f} ms after; "
-              f"COM kinetic energy lost {np.mean(0.5 * (speed[b] ** 2 - speed[e] ** 2)) * sum(x[2] for x in parts):.0f} J "
+        print(f"    {len(heel)} heel strikes: COM {speed[b].mean():.2f} m/s at {heading[b].mean():+.0f} deg before, "
+              f"{speed[e].mean():.2f} m/s at {heading[e].mean():+.0f} deg {STRIKE_WINDOW_S * 1e3:.0f} ms after; "
+              f"COM kinetic energy lost {np.mean(0.5 * (speed[b] ** 2 - speed[e] ** 2)) * mass:.0f} J "
               f"per strike (mean COM speed {np.mean(speed[i0:]):.2f} m/s)")
-
-
-def heel_deg(x) -> str:
-    return f"{np.mean(x):+.0f} deg"
 
 
 def pushoff(d, dt, i0) -> None:
