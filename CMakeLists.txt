@@ -129,6 +129,11 @@ target_link_libraries(lrwalk PRIVATE ${LRWALK_MODULES} CLI11::CLI11)
 # the version is project(VERSION), written nowhere else
 set_source_files_properties(${PROJECT_SOURCE_DIR}/apps/lrwalk.cpp PROPERTIES
                             COMPILE_DEFINITIONS LRWALK_VERSION="${PROJECT_VERSION}")
+# The command-line glue is not where a run spends its time (the libraries are): -O2 instead of
+# -O3 cuts its build by a third; floating point gives the same bits at any -O (no -ffast-math).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(lrwalk PRIVATE -O2)
+endif()
 
 # ---- install: cmake --install <build> --prefix P -> P/bin/lrwalk, P/share/lrwalk/ -------------
 install(TARGETS lrwalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -181,6 +186,11 @@ if(LRWALK_BUILD_TESTS)
   # LRWALK_SANITIZE (scripts/test.sh builds only the test binary there and leaves those tests out)
   if(NOT LRWALK_SANITIZE)
     add_dependencies(lrwalk_tests lrwalk)
+  endif()
+  # The tests' own code is glue around the code they test, which is compiled as shipped: -O1 halves
+  # the tests' build (scripts/test.sh builds them twice in CI) and costs ctest nothing measurable.
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(lrwalk_tests PRIVATE -O1)
   endif()
   gtest_discover_tests(lrwalk_tests DISCOVERY_TIMEOUT 60)
 
