@@ -188,8 +188,11 @@ if(LRWALK_BUILD_TESTS)
     add_dependencies(lrwalk_tests lrwalk)
   endif()
   # The tests' own code is glue around the code they test, which is compiled as shipped: -O1 halves
-  # the tests' build (scripts/test.sh builds them twice in CI) and costs ctest nothing measurable.
-  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  # the tests' build (scripts/test.sh builds them twice in CI) and costs ctest nothing measurable;
+  # under the sanitizers (where the instrumented optimiser is slowest) -O0 more than halves it again.
+  if(LRWALK_SANITIZE)
+    target_compile_options(lrwalk_tests PRIVATE -O0)
+  elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
     target_compile_options(lrwalk_tests PRIVATE -O1)
   endif()
   gtest_discover_tests(lrwalk_tests DISCOVERY_TIMEOUT 60)
