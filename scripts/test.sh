@@ -21,8 +21,8 @@ cd "$build"
 phase ctest ctest --output-on-failure -j "$(nproc)" --timeout 600
 
 # In CI also the build under AddressSanitizer and UndefinedBehaviorSanitizer (-DLRWALK_SANITIZE=ON,
-# -O1; a finding aborts its test), which is also the build without MPI (-DLRWALK_MPI=OFF,
-# docs/CLUSTER.md) that must keep compiling and passing. Only a test binary is built, of the suites
+# -O1, the tests' own code -O0; a finding aborts its test), which is also the build without MPI
+# (-DLRWALK_MPI=OFF, docs/CLUSTER.md) that must keep compiling and passing. Only a test binary is built, of the suites
 # most exposed to bad input and to memory errors, and they run in one process per core (gtest
 # shards: the suites' shared run directories are made once per shard, not once per test): the
 # loaders and their property test (configs, genotypes, masks, models, terrain presets, the
