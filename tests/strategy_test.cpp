@@ -160,7 +160,7 @@ TEST(Operators, DiscreteCrossoverTakesEachGeneWholeFromEitherParentWithHalfProba
   double weights = 0, weights_from_b = 0, t_from_b = 0, alpha_from_b = 0;
   for (int r = 0; r < trials; ++r) {
     Rng rng(StreamPurpose::test, {7, static_cast<std::uint64_t>(r)});
-    const Genotype c = crossover(a, b, rng);
+    const Genotype c = crossover(a, b, rng, CrossoverMask::per_connection);
     int mine = 0;
     for (int n = 0; n < kNets; ++n)
       for (int i = 0; i < kInputs; ++i) {
@@ -198,7 +198,7 @@ TEST(Operators, CrossoverCarriesEachConnectionWithItsWeights) {
   double kept = 0, nonlocal = 0;
   for (int r = 0; r < 500; ++r) {
     Rng rng(StreamPurpose::test, {8, static_cast<std::uint64_t>(r)});
-    const Genotype c = crossover(fil, lpd, rng);
+    const Genotype c = crossover(fil, lpd, rng, CrossoverMask::per_connection);
     EXPECT_NO_THROW(c.check());  // masked weights exactly zero
     for (int n = 0; n < kNets; ++n)
       for (int i = 0; i < kInputs; ++i) {
@@ -221,6 +221,82 @@ TEST(Operators, CrossoverCarriesEachConnectionWithItsWeights) {
     }
   }
   EXPECT_NEAR(kept / nonlocal, 0.5, 4.0 * std::sqrt(0.25 / nonlocal));
+}
+
+TEST(Operators, IntersectionCrossoverKeepsEveryPrunedConnectionPruned) {
+  // two FIL parents, each with its own connections pruned
+  Genotype a = Genotype::zeros(L(), ConnectionMask::fil(L()), control::OutputMode::torque, true);
+  Genotype b = a;
+  a.w_walk.setConstant(1.0), a.w_init.setConstant(-1.0);
+  b.w_walk.setConstant(2.0), b.w_init.setConstant(-2.0);
+  const auto prune = [](Genotype& g, int n, int i) {
+    g.mask.set(n, i, false), g.w_walk(n, i) = 0.0, g.w_init(n, i) = 0.0;
+  };
+  const auto nonlocal = [](int n, int i) { return !L().is_local(n, i); };
+  for (int n = 0; n < kNets; ++n)
+    for (int i = 0; i < kInputs; ++i)
+      if (nonlocal(n, i) && (n + i) % 3 == 0) prune(a, n, i);
+      else if (nonlocal(n, i) && (n + i) % 3 == 1) prune(b, n, i);
+  int from_b = 0, shared = 0, restored = 0;
+  for (int r = 0; r < 300; ++r) {
+    Rng rng(StreamPurpose::test, {9, static_cast<std::uint64_t>(r)});
+    const Genotype c = crossover(a, b, rng, CrossoverMask::intersection);
+    EXPECT_NO_THROW(c.check());
+    for (int n = 0; n < kNets; ++n)
+      for (int i = 0; i < kInputs; ++i) {
+        ASSERT_EQ(c.mask(n, i), a.mask(n, i) && b.mask(n, i)) << n << "," << i;
+        if (!c.mask(n, i)) {
+          ASSERT_EQ(c.w_walk(n, i), 0.0);
+          ASSERT_EQ(c.w_init(n, i), 0.0);
+          continue;
+        }
+        ++shared;
+        from_b += c.w_walk(n, i) == 2.0;
+        ASSERT_EQ(c.w_init(n, i), -c.w_walk(n, i));
+      }
+    // the per-connection rule would have restored some of either parent's pruned connections
+    Rng same(StreamPurpose::test, {9, static_cast<std::uint64_t>(r)});
+    const Genotype d = crossover(a, b, same, CrossoverMask::per_connection);
+    for (int n = 0; n < kNets; ++n)
+      for (int i = 0; i < kInputs; ++i)
+        if (c.mask(n, i)) ASSERT_EQ(d.w_walk(n, i), c.w_walk(n, i)) << "same draws, same genes";
+        else restored += d.mask(n, i);
+  }
+  EXPECT_GT(restored, 300 * 10);
+  // the shared connections still come from either parent
+  EXPECT_NEAR(from_b / static_cast<double>(shared), 0.5, 4.0 * std::sqrt(0.25 / shared));
+}
+
+TEST(Operators, FirstParentCrossoverKeepsTheFirstParentsConnections) {
+  Genotype a = Genotype::zeros(L(), ConnectionMask::fil(L()), control::OutputMode::torque, true);
+  Genotype b = a;
+  a.w_walk.setConstant(1.0), a.w_init.setConstant(-1.0);
+  b.w_walk.setConstant(2.0), b.w_init.setConstant(-2.0);
+  for (int n = 0; n < kNets; ++n)
+    for (int i = 0; i < kInputs; ++i) {
+      Genotype& g = (n + i) % 3 == 0 ? a : b;
+      if (!L().is_local(n, i) && (n + i) % 3 != 2)
+        g.mask.set(n, i, false), g.w_walk(n, i) = 0.0, g.w_init(n, i) = 0.0;
+    }
+  int from_b = 0, shared = 0;
+  for (int r = 0; r < 300; ++r) {
+    Rng rng(StreamPurpose::test, {10, static_cast<std::uint64_t>(r)});
+    const Genotype c = crossover(a, b, rng, CrossoverMask::first_parent);
+    EXPECT_NO_THROW(c.check());
+    ASSERT_TRUE(c.mask == a.mask);
+    for (int n = 0; n < kNets; ++n)
+      for (int i = 0; i < kInputs; ++i) {
+        if (!a.mask(n, i)) continue;  // zero weights: c.check()
+        ASSERT_EQ(c.w_init(n, i), -c.w_walk(n, i));
+        if (!b.mask(n, i)) {
+          ASSERT_EQ(c.w_walk(n, i), 1.0) << "b has no such connection to give";
+          continue;
+        }
+        ++shared;
+        from_b += c.w_walk(n, i) == 2.0;
+      }
+  }
+  EXPECT_NEAR(from_b / static_cast<double>(shared), 0.5, 4.0 * std::sqrt(0.25 / shared));
 }
 
 // An LPD genotype with known learning rates and all connected weights 0.3.

@@ -14,6 +14,9 @@
 #   [-1, 1] read in N m per normalised input;
 # - learning rates mutated like every other gene (additive Gaussian, kept > 0), and reset to 1
 #   at the FIL bootstrap instead of inheriting the LPD winner's.
+# - in pruning, a crossover child has its first parent's connections (strategy.crossover_mask:
+#   first_parent, the default), which prunes at the paper's pace; per_connection let crossover
+#   restore pruned connections and pruning stalled.
 seed: 1
 runs: 1
 threads: 0

@@ -22,17 +22,31 @@ int parent_count(const StrategyConfig& cfg, int population) {
   return std::max(1, static_cast<int>(std::floor(cfg.parent_fraction * population + 1e-9)));
 }
 
-Genotype crossover(const Genotype& a, const Genotype& b, Rng& rng) {
+Genotype crossover(const Genotype& a, const Genotype& b, Rng& rng, CrossoverMask mask_rule) {
   Genotype c = a;
   const int nn = a.layout.num_networks(), ni = a.layout.num_inputs();
   // every connection travels with its weights
   for (int n = 0; n < nn; ++n)
-    for (int i = 0; i < ni; ++i)
-      if (rng.bernoulli(0.5)) {
+    for (int i = 0; i < ni; ++i) {
+      const bool from_b = rng.bernoulli(0.5);  // drawn for every connection under every rule
+      if (mask_rule == CrossoverMask::first_parent) {
+        if (from_b && a.mask(n, i) && b.mask(n, i)) {
+          c.w_walk(n, i) = b.w_walk(n, i);
+          c.w_init(n, i) = b.w_init(n, i);
+        }
+        continue;
+      }
+      if (from_b) {
         c.mask.set(n, i, b.mask(n, i));
         c.w_walk(n, i) = b.w_walk(n, i);
         c.w_init(n, i) = b.w_init(n, i);
       }
+      if (mask_rule == CrossoverMask::intersection && !(a.mask(n, i) && b.mask(n, i))) {
+        c.mask.set(n, i, false);
+        c.w_walk(n, i) = 0.0;
+        c.w_init(n, i) = 0.0;
+      }
+    }
   if (rng.bernoulli(0.5)) c.t_init_s = b.t_init_s;
   for (int n = 0; n < nn; ++n) {
     if (rng.bernoulli(0.5)) c.learning_rate[n] = b.learning_rate[n];
@@ -113,7 +127,7 @@ std::vector<Genotype> next_generation(const std::vector<Genotype>& current,
     if (op != Operator::mutation) {
       const Genotype& b = current[ranked[pick.below(static_cast<std::uint64_t>(n_parents))]];
       Rng x(StreamPurpose::crossover, {seed, gen, c});
-      g = crossover(a, b, x);
+      g = crossover(a, b, x, cfg.crossover_mask);
     }
     if (op != Operator::crossover) {
       Rng m(StreamPurpose::mutation, {seed, gen, c});

@@ -30,6 +30,20 @@ constexpr auto enum_names(AlphaMutation) {
                     std::pair{AlphaMutation::additive, "additive"}};
 }
 
+/// Which connections a crossover child has when its parents' masks differ (after pruning; the
+/// paper's "each parameter is randomly chosen from either parent" does not say, docs/REPRODUCTION.md).
+enum class CrossoverMask {
+  per_connection,  ///< each connection's mask bit travels with its weights from the parent chosen
+  intersection,    ///< a connection pruned in either parent stays pruned in the child
+  first_parent,    ///< the child has its first parent's connections; a weight comes from the
+                   ///< second parent only where it has that connection too
+};
+constexpr auto enum_names(CrossoverMask) {
+  return std::array{std::pair{CrossoverMask::per_connection, "per_connection"},
+                    std::pair{CrossoverMask::intersection, "intersection"},
+                    std::pair{CrossoverMask::first_parent, "first_parent"}};
+}
+
 /// Operator settings of one stage.
 struct StrategyConfig {
   int population = 150;
@@ -41,6 +55,7 @@ struct StrategyConfig {
   AlphaMutation alpha_mutation = AlphaMutation::additive;
   double alpha_tau = 0.1;         ///< log-normal step of the learning rates: a *= exp(tau N(0,1))
   double t_init_sigma_s = 0.05;   ///< mutation size of t_init (s), reflected into [0, 2]
+  CrossoverMask crossover_mask = CrossoverMask::first_parent;
   template <class V>
   void visit(V& v) {
     v("population", population, between(2, 1e6));
@@ -52,6 +67,7 @@ struct StrategyConfig {
     v("alpha_mutation", alpha_mutation);
     v("alpha_tau", alpha_tau, at_least(0));
     v("t_init_sigma", t_init_sigma_s, at_least(0, "s"));
+    v("crossover_mask", crossover_mask);
   }
 };
 
@@ -65,8 +81,11 @@ std::vector<int> rank_by_fitness(const std::vector<double>& fitness);
 int parent_count(const StrategyConfig& cfg, int population);
 
 /// Discrete crossover: every connection (its mask bit and its walk and init weights) and every
-/// other gene is taken from either parent with probability 1/2.
-control::Genotype crossover(const control::Genotype& a, const control::Genotype& b, Rng& rng);
+/// other gene is taken from either parent with probability 1/2; with CrossoverMask::intersection
+/// a connection missing in either parent is missing in the child (its weights zero); with
+/// first_parent the child has a's connections, and b's weights only where b has them too.
+control::Genotype crossover(const control::Genotype& a, const control::Genotype& b, Rng& rng,
+                            CrossoverMask mask_rule);
 
 /// Gaussian mutation in place: alpha_n *= exp(alpha_tau N(0,1)) (lognormal) or alpha_n +=
 /// sigma N(0,1) reflected at 0 (additive); every connected weight of
