@@ -50,6 +50,23 @@ class Table3:
             out.append(float(np.mean(vals)))
         return out
 
+    def agreement(self):
+        """How far our survival follows the paper's over the 78 removable connections: the paper's
+        mean survival of those kept in at least half of our runs and of the others, and the rank
+        correlation (Spearman's rho, ties ranked by their mean) of the two survival tables."""
+        ours, paper = [], []
+        for i, inp in enumerate(INPUTS):
+            for j, net in enumerate(NETWORKS):
+                if not is_fixed(net, inp):
+                    ours.append(self.frequency[i, j])
+                    paper.append(self.paper[i, j])
+        ours, paper = np.asarray(ours), np.asarray(paper)
+        kept = ours >= 0.5
+        mean = lambda v: float(np.mean(v)) if len(v) else float("nan")
+        ranks = [pd.Series(v).rank().to_numpy() for v in (ours, paper)]
+        rho = float(np.corrcoef(*ranks)[0, 1]) if np.ptp(ours) > 0 else float("nan")
+        return mean(paper[kept]), mean(paper[~kept]), rho
+
     def to_frame(self) -> pd.DataFrame:
         rows = []
         for i, inp in enumerate(INPUTS):
@@ -73,6 +90,10 @@ class Table3:
         ours, paper = self.nonlocal_mean(), _paper_nonlocal_mean(self.paper)
         lines.append("| non-local kept | " + " | ".join(
             f"{o:.0%} ({p:.0%})" for o, p in zip(ours, paper)) + " |")
+        kept, pruned, rho = self.agreement()
+        lines += ["", f"Agreement with the paper over the 78 removable connections: those kept in at "
+                  f"least half of our runs survived in {kept:.0%} of the paper's runs, the others in "
+                  f"{pruned:.0%}; rank correlation of the two tables {rho:.2f}."]
         return "\n".join(lines)
 
 

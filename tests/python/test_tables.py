@@ -1,5 +1,6 @@
 """Tables 3-5: our figures from run directories, the paper's beside them."""
 
+import dataclasses
 import re
 import subprocess
 
@@ -42,6 +43,22 @@ def test_table3_markdown_carries_the_paper_values():
     row = next(l for l in md.splitlines() if l.startswith("| `phi_k_sw`"))
     assert "(0.22)" in row and "(0.80)" in row
     assert "**1.00 (1.00)**" in next(l for l in md.splitlines() if l.startswith("| `bias`"))
+
+
+def test_table3_agreement_with_the_paper():
+    t3, _ = tables.table3(find_runs([RUNS_PRUNED]), PAPER)
+    same = dataclasses.replace(t3, frequency=t3.paper.copy())
+    kept, pruned, rho = same.agreement()
+    assert rho == pytest.approx(1.0) and kept > 0.5 > pruned
+    # the paper's table turned upside down on the removable connections: perfectly anti-ranked
+    flipped = t3.paper.copy()
+    for i, inp in enumerate(INPUTS):
+        for j, net in enumerate(NETWORKS):
+            if not is_fixed(net, inp):
+                flipped[i, j] = 1.0 - flipped[i, j]
+    kept, pruned, rho = dataclasses.replace(t3, frequency=flipped).agreement()
+    assert rho == pytest.approx(-1.0) and kept < pruned
+    assert "rank correlation of the two tables" in t3.markdown()
 
 
 def test_table3_counts_the_post_pruning_winners_connections():
