@@ -7,8 +7,9 @@ Each candidate walks a fixed set of terrains (common random numbers: trials 0..K
     C_mt of the trial                                  if it did not fall,
     1 + (1 - t_fall / time_cap)                        if it fell (always worse than walking),
 
-plus --speed-weight * max(0, --min-speed - speed), so the search may not buy efficiency by walking
-slowly.  The best candidate seen (by that cost) is written as a genotype every --every generations
+plus --speed-weight * (max(0, --min-speed - speed) + max(0, speed - --max-speed)), so the search
+may not buy efficiency by walking slowly, and, with --step-target S, --step-weight * |step - S|
+(step length in m), to ask for a gait of the paper's shape (FIL: 0.966 m at 1.44 m/s).  The best candidate seen (by that cost) is written as a genotype every --every generations
 and at the end, with curves.csv (generation, best, median, sigma) beside it.
 
   PYTHONPATH=build/python .venv/bin/python scripts/dev/cma_cmt.py START.yaml --out DIR \
@@ -39,7 +40,10 @@ def main() -> None:
     p.add_argument("--cma-seed", type=int, default=1)
     p.add_argument("--time-cap", type=float, default=10.0)
     p.add_argument("--min-speed", type=float, default=1.3)
+    p.add_argument("--max-speed", type=float, default=float("inf"))
     p.add_argument("--speed-weight", type=float, default=1.0)
+    p.add_argument("--step-target", type=float, default=0.0, help="m; 0: no step-length term")
+    p.add_argument("--step-weight", type=float, default=1.0, help="cost per m of step-length error")
     p.add_argument("--generations", type=int, default=300)
     p.add_argument("--population", type=int, default=24)
     p.add_argument("--sigma0", type=float, default=0.02)
@@ -60,8 +64,11 @@ def main() -> None:
                             threads=a.threads)[:, 0]
         fell = r["fell"].astype(bool)
         per = np.where(fell, 1.0 + (1.0 - r["sim_time_s"] / a.time_cap), r["cmt"])
-        slow = np.maximum(0.0, a.min_speed - r["speed_mps"])
-        c = per.mean(axis=1) + a.speed_weight * np.where(fell, 0.0, slow).mean(axis=1)
+        speed = r["speed_mps"]
+        off = a.speed_weight * (np.maximum(0.0, a.min_speed - speed) + np.maximum(0.0, speed - a.max_speed))
+        if a.step_target > 0:
+            off = off + a.step_weight * np.abs(r["step_length_m"] - a.step_target)
+        c = per.mean(axis=1) + np.where(fell, 0.0, off).mean(axis=1)
         return c, r
 
     kinds = a.kinds.split(",")
