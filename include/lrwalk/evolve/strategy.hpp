@@ -2,7 +2,8 @@
 // best unchanged (elitism, switchable), and make every other child by discrete crossover of two
 // random parents (25%), Gaussian mutation of one random parent (25%), or crossover followed by
 // mutation (50%). Mutation adds N(0, sigma * alpha_n) to the genes of network n; the learning
-// rates alpha_n are genes themselves and are mutated log-normally first (docs/EVOLUTION.md).
+// rates alpha_n are genes themselves and are mutated first (additively by default, AlphaMutation).
+// Crossover of parents whose pruned masks differ follows CrossoverMask (docs/EVOLUTION.md).
 //
 // Every random draw comes from a stream keyed by (run seed, generation, child, purpose), so a
 // generation is the same whatever order or thread makes its children.
