@@ -472,6 +472,22 @@ TEST(Operators, TInitStaysInZeroToTwoUnderLargeMutations) {
   EXPECT_NEAR(std::sqrt(s2 / 2000), 0.05, 0.004);
 }
 
+TEST(Operators, TheCrossoverMaskRuleChangesNothingWhileAllMasksAreEqual) {
+  // LPD and FIL populations share one mask: every rule gives the same children, bit for bit
+  const MarkedPopulation m;
+  StrategyConfig cfg;
+  std::vector<std::vector<Genotype>> children;
+  for (const CrossoverMask rule :
+       {CrossoverMask::per_connection, CrossoverMask::intersection, CrossoverMask::first_parent}) {
+    cfg.crossover_mask = rule;
+    children.push_back(next_generation(m.pop, m.fitness, cfg, 21, 5));
+  }
+  for (std::size_t k = 0; k < children[0].size(); ++k) {
+    EXPECT_EQ(text(children[0][k]), text(children[1][k])) << "child " << k;
+    EXPECT_EQ(text(children[0][k]), text(children[2][k])) << "child " << k;
+  }
+}
+
 TEST(Operators, NextGenerationIsAPureFunctionOfSeedAndGeneration) {
   const MarkedPopulation m;
   const StrategyConfig cfg;
