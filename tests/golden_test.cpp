@@ -68,8 +68,9 @@ TEST(Golden, ShippedPaper2dLpdWinners) {
 }
 
 // lrwalk eval configs/genotypes/paper2d/<file> -n 3 --seed 5 --set torque_budget=1000: the shipped
-// FIL walkers: fil_best.yaml (session 4, docs/REPRODUCTION.md E8) and the FIL winner of the paper
-// pipeline, seed 2 (session 6: 500 LPD + 3000 FIL generations)
+// FIL walkers: fil_best.yaml (session 4, docs/REPRODUCTION.md E8), the FIL winners of the paper
+// pipeline, seeds 2 and 3 (sessions 6 and 7: 500 LPD + 3000 FIL generations), and seed 3's
+// post-pruning (SIL) winner (session 7)
 TEST(Golden, ShippedPaper2dFilWalkers) {
   const Golden best[] = {
       {13.799560694264862, 1000.0145391243848, 8.70920000000638, trial::EndReason::budget},
@@ -79,8 +80,17 @@ TEST(Golden, ShippedPaper2dFilWalkers) {
       {14.08137258506776, 821.3810110164525, 8.31900000000729, trial::EndReason::flight},
       {3.0891510177654027, 188.49059245163866, 2.3269999999997766, trial::EndReason::flight},
       {20.109010580610477, 1000.0033157893248, 12.015199999998675, trial::EndReason::budget}};
+  const Golden seed3[] = {
+      {18.90308454211144, 1000.0050436497802, 11.601999999999638, trial::EndReason::budget},
+      {17.848710038285386, 905.8814599517633, 10.547200000002096, trial::EndReason::flight},
+      {19.615082917190534, 1000.007944466945, 11.831199999999104, trial::EndReason::budget}};
+  const Golden sil3[] = {
+      {5.583680670926549, 334.33349379183966, 3.756799999999619, trial::EndReason::flight},
+      {19.426733432182377, 1000.0006664362521, 11.704799999999398, trial::EndReason::budget},
+      {18.927362821130153, 1000.0000292959148, 11.688199999999437, trial::EndReason::budget}};
   const auto cfg = trial::load_trial_config("", {"torque_budget=1000"});
-  for (const auto& [file, golden] : {std::pair{"fil_best.yaml", best}, std::pair{"fil_seed2.yaml", seed2}}) {
+  for (const auto& [file, golden] : {std::pair{"fil_best.yaml", best}, std::pair{"fil_seed2.yaml", seed2},
+                                     std::pair{"fil_seed3.yaml", seed3}, std::pair{"sil_seed3.yaml", sil3}}) {
     SCOPED_TRACE(file);
     const auto g = walker::load_genotype(kRoot + "/configs/genotypes/paper2d/" + file);
     const auto out = trial::evaluate_on_terrains(g, cfg, 5, 3, 2);
