@@ -25,23 +25,18 @@ int parent_count(const StrategyConfig& cfg, int population) {
 Genotype crossover(const Genotype& a, const Genotype& b, Rng& rng, CrossoverMask mask_rule) {
   Genotype c = a;
   const int nn = a.layout.num_networks(), ni = a.layout.num_inputs();
-  // every connection travels with its weights
+  // a connection travels with its weights from the parent drawn; where the parents' masks differ
+  // (pruning), the rule says whether b may give it and whether the child keeps it
   for (int n = 0; n < nn; ++n)
     for (int i = 0; i < ni; ++i) {
       const bool from_b = rng.bernoulli(0.5);  // drawn for every connection under every rule
-      if (mask_rule == CrossoverMask::first_parent) {
-        if (from_b && a.mask(n, i) && b.mask(n, i)) {
-          c.w_walk(n, i) = b.w_walk(n, i);
-          c.w_init(n, i) = b.w_init(n, i);
-        }
-        continue;
-      }
-      if (from_b) {
+      const bool in_both = a.mask(n, i) && b.mask(n, i);
+      if (from_b && (mask_rule == CrossoverMask::per_connection || in_both)) {
         c.mask.set(n, i, b.mask(n, i));
         c.w_walk(n, i) = b.w_walk(n, i);
         c.w_init(n, i) = b.w_init(n, i);
       }
-      if (mask_rule == CrossoverMask::intersection && !(a.mask(n, i) && b.mask(n, i))) {
+      if (mask_rule == CrossoverMask::intersection && !in_both) {
         c.mask.set(n, i, false);
         c.w_walk(n, i) = 0.0;
         c.w_init(n, i) = 0.0;

@@ -81,10 +81,11 @@ std::vector<int> rank_by_fitness(const std::vector<double>& fitness);
 /// Number of parents: the top parent_fraction of the population (at least 1).
 int parent_count(const StrategyConfig& cfg, int population);
 
-/// Discrete crossover: every connection (its mask bit and its walk and init weights) and every
-/// other gene is taken from either parent with probability 1/2; with CrossoverMask::intersection
-/// a connection missing in either parent is missing in the child (its weights zero); with
-/// first_parent the child has a's connections, and b's weights only where b has them too.
+/// Discrete crossover: every connection's walk and init weights and every other gene come from
+/// either parent with probability 1/2. Where the masks differ, mask_rule decides: per_connection
+/// takes the mask bit with the weights; intersection drops a connection missing in either
+/// parent (weights zero); first_parent keeps a's connections, with b's weights only where b has
+/// them too.
 control::Genotype crossover(const control::Genotype& a, const control::Genotype& b, Rng& rng,
                             CrossoverMask mask_rule);
 
