@@ -135,8 +135,8 @@ inline GroundOf<Lanes> ground_at(const LaneGrounds& g, Lanes x, LaneMask needed)
   const auto k = hn::ConvertTo(LaneIntTag(), select(take, u, Lanes(0.0)).v);
   const Lanes f = u - Lanes(hn::ConvertTo(LaneTag(), k));
   const auto at = hn::Add(g.offset, hn::ShiftLeft<3>(k));
-  const Lanes h0(hn::GatherOffset(LaneTag(), g.base, at));
-  const Lanes h1(hn::GatherOffset(LaneTag(), g.base, hn::Add(at, hn::Set(LaneIntTag(), 8))));
+  const Lanes h0 = gather_bytes(g.base, at);
+  const Lanes h1 = gather_bytes(g.base + 1, at);
   const Lanes rise = h1 - h0;
   return {select(inside, h0 + f * rise, outside), select(take, rise * g.inv_dx, Lanes(0.0))};
 }

@@ -82,21 +82,38 @@ inline void store_mask(LaneMask m, bool* p) {
 
 /// Element offsets (in doubles) of the kLanes walkers of a block of an array of structs.
 struct LaneIndex {
-  hn::Vec<LaneIntTag> v;
+  alignas(64) std::int64_t v[kLanes];
 };
 /// Walker i of the block at i * stride doubles, the lanes from `used` on repeating the last
 /// walker (their results equal its results, so scattering them writes the same bits twice).
 inline LaneIndex lane_index(std::size_t used, std::size_t stride_doubles) {
-  alignas(64) std::int64_t idx[kLanes];
+  LaneIndex idx;
   for (std::size_t i = 0; i < kLanes; ++i)
-    idx[i] = static_cast<std::int64_t>((i < used ? i : used - 1) * stride_doubles);
-  return {hn::Load(LaneIntTag(), idx)};
+    idx.v[i] = static_cast<std::int64_t>((i < used ? i : used - 1) * stride_doubles);
+  return idx;
 }
-inline Lanes gather(const double* base, LaneIndex i) {
-  return Lanes(hn::GatherIndex(LaneTag(), base, i.v));
+// Gathers and scatters are plain loads and stores lane by lane through an aligned buffer, not
+// vgatherqpd / vscatterqpd: those cost ~30 cycles a register on CPUs with the Gather Data
+// Sampling mitigation (perf on BM_WalkerStep: 37 % of a batched step), the scalar moves a few
+// (the same bits either way: data is only moved).
+inline Lanes gather(const double* base, const LaneIndex& i) {
+  alignas(64) double v[kLanes];
+  for (std::size_t k = 0; k < kLanes; ++k) v[k] = base[i.v[k]];
+  return Lanes(hn::Load(LaneTag(), v));
 }
-inline void scatter(Lanes x, double* base, LaneIndex i) {
-  hn::ScatterIndex(x.v, LaneTag(), base, i.v);
+inline void scatter(Lanes x, double* base, const LaneIndex& i) {
+  alignas(64) double v[kLanes];
+  hn::Store(x.v, LaneTag(), v);
+  for (std::size_t k = 0; k < kLanes; ++k) base[i.v[k]] = v[k];
+}
+/// The double at byte_offset[i] bytes from base in every lane (gather's plain loads).
+inline Lanes gather_bytes(const double* base, hn::Vec<LaneIntTag> byte_offset) {
+  alignas(64) std::int64_t off[kLanes];
+  alignas(64) double v[kLanes];
+  hn::Store(byte_offset, LaneIntTag(), off);
+  const char* b = reinterpret_cast<const char*>(base);
+  for (std::size_t k = 0; k < kLanes; ++k) v[k] = *reinterpret_cast<const double*>(b + off[k]);
+  return Lanes(hn::Load(LaneTag(), v));
 }
 
 inline Lanes operator+(Lanes a, Lanes b) { return Lanes(hn::Add(a.v, b.v)); }
