@@ -177,6 +177,69 @@ TEST(StepBatch, ExplicitEulerWithoutLimitsOrImplicitDamping) {
   }
 }
 
+// Walkers handed over by pointer (step_batch's other form, the batched trial's: each state in its
+// own object, stepped in place), in the reverse of the order they are stored in, get exactly the
+// bits of the same walkers stepped as one contiguous batch: state, status, dynamics, touching
+// flags and ankles, on every target and for rk4 (stepped walker by walker) as well.
+TEST(StepBatch, StatesByPointerGetTheContiguousBatchBits) {
+  const Model2d model = make_model(Human2dParams{});
+  constexpr int kWalkers = 11;  // no multiple of any lane width
+  std::vector<terrain::Profile> terrains;
+  for (int w = 0; w < kWalkers; ++w) {
+    terrain::Terrain2dParams p;
+    p.length_m = 8.0;
+    p.roughness_scale = 1.0 + w % 3;
+    terrains.push_back(terrain::profile_for_seed(p, 200 + static_cast<std::uint64_t>(w)));
+  }
+  std::vector<const terrain::Profile*> grounds;
+  for (const auto& t : terrains) grounds.push_back(&t);
+  IntegratorConfig rk4;
+  rk4.method = IntegratorMethod::rk4;
+  for (const IntegratorConfig& cfg : {IntegratorConfig{}, rk4}) {
+    for (const core::SimdTarget& t : core::supported_simd_targets()) {
+      SCOPED_TRACE(core::describe(t) + (cfg.method == IntegratorMethod::rk4 ? " rk4" : ""));
+      Rng rng(StreamPurpose::test, {12, 99});
+      std::vector<State2d> contiguous, pointed;
+      for (int w = 0; w < kWalkers; ++w) contiguous.push_back(random_start(model, terrains[w], rng));
+      pointed = contiguous;
+      std::vector<Joint6> tau(kWalkers), tau_r(kWalkers);
+      std::vector<StepStatus> status(kWalkers), status_r(kWalkers);
+      std::vector<DynamicsEval> ev(kWalkers), ev_r(kWalkers);
+      std::vector<ContactFlags> touching(kWalkers), touching_r(kWalkers);
+      std::vector<AnklesX> ankles(kWalkers), ankles_r(kWalkers);
+      std::vector<const terrain::Profile*> grounds_r(kWalkers);
+      std::vector<State2d*> of(kWalkers);
+      long touched = 0;
+      for (int k = 0; k < 600; ++k) {
+        for (int w = 0; w < kWalkers; ++w)
+          for (int j = 0; j < kNumJoints; ++j) tau[w][j] = rng.uniform(-60.0, 60.0);
+        step_batch(t, model, grounds, contiguous, tau, cfg, true, status, ev, touching, ankles);
+        for (int j = 0; j < kWalkers; ++j) {  // lane j is walker kWalkers - 1 - j
+          const int w = kWalkers - 1 - j;
+          of[j] = &pointed[w];
+          grounds_r[j] = grounds[w];
+          tau_r[j] = tau[w];
+        }
+        step_batch(t, model, grounds_r, of, tau_r, cfg, true, status_r, ev_r, touching_r, ankles_r);
+        for (int j = 0; j < kWalkers; ++j) {
+          const int w = kWalkers - 1 - j;
+          const std::string where = "step " + std::to_string(k) + " walker " + std::to_string(w);
+          ASSERT_EQ(status[w], status_r[j]) << where;
+          expect_same(contiguous[w], pointed[w], where);
+          expect_same(ev[w], ev_r[j], where);
+          ASSERT_EQ(touching[w], touching_r[j]) << where;
+          for (int side = 0; side < 2; ++side)
+            ASSERT_TRUE(same_bits(ankles[w][side], ankles_r[j][side])) << where;
+          for (const bool c : touching[w]) touched += c;
+          if (status[w] == StepStatus::diverged || contiguous[w].q[kY] < 0.5 || k % 200 == 199)
+            pointed[w] = contiguous[w] = random_start(model, terrains[w], rng);
+        }
+      }
+      EXPECT_GT(touched, 1000);  // the feet were on the ground, not only in the air
+    }
+  }
+}
+
 TEST(StepBatch, RejectsMismatchedSpansAndMissingGround) {
   const Model2d model = make_model(Human2dParams{});
   const auto ground = terrain::Profile::flat(0.0);
@@ -187,7 +250,10 @@ TEST(StepBatch, RejectsMismatchedSpansAndMissingGround) {
   const auto t = core::best_simd_target();
   EXPECT_THROW(step_batch(t, model, grounds, states, tau, IntegratorConfig{}, true, status),
                std::invalid_argument);
+  std::vector<State2d*> of{&states[0], nullptr};
   grounds[1] = &ground;
+  EXPECT_THROW(step_batch(t, model, grounds, of, tau, IntegratorConfig{}, true, status),
+               std::invalid_argument);
   std::vector<StepStatus> short_status(1);
   EXPECT_THROW(step_batch(t, model, grounds, states, tau, IntegratorConfig{}, true, short_status),
                std::invalid_argument);

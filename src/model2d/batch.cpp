@@ -27,11 +27,13 @@ struct EvalLanes {
   ContactOf<Lanes> contacts[kNumContactPoints];
 };
 
-// the walkers of an array of structs T, as the offsets of a lane_index (in doubles)
-template <class T>
-constexpr std::size_t stride_doubles() {
-  static_assert(sizeof(T) % sizeof(double) == 0 && alignof(T) % alignof(double) == 0);
-  return sizeof(T) / sizeof(double);
+// one double per walker: lane i is get(i) (the lanes' values moved through an aligned buffer by
+// plain loads, which this CPU does faster than vgatherqpd: see hwy_lanes-inl.hpp's gather_bytes)
+template <class Get>
+Lanes gather_lanes(Get get) {
+  alignas(64) double v[kLanes];
+  for (std::size_t i = 0; i < kLanes; ++i) v[i] = get(i);
+  return Lanes(hn::Load(LaneTag(), v));
 }
 
 // one bool per walker: bit i of the mask is walker min(i, used - 1)
@@ -87,45 +89,49 @@ void scatter_eval(const EvalLanes& ev, std::size_t used, DynamicsEval* out) {
 }  // namespace
 
 void step_batch_target(const Model2d& model, const terrain::Profile* const* grounds,
-                       State2d* states, const Joint6* torques, std::size_t n,
-                       const IntegratorConfig& config, bool joint_limits, StepStatus* status,
-                       DynamicsEval* evals, ContactFlags* touching, AnklesX* ankle_x) {
+                       State2d* states, State2d* const* state_of, const Joint6* torques,
+                       std::size_t n, const IntegratorConfig& config, bool joint_limits,
+                       StepStatus* status, DynamicsEval* evals, ContactFlags* touching,
+                       AnklesX* ankle_x) {
   for (std::size_t base = 0; base < n; base += kLanes) {
     const std::size_t used = n - base < kLanes ? n - base : kLanes;
-    State2d* s = states + base;
-    // gather: lane i is walker base + i (the lanes beyond the end repeat the last walker; they
-    // are computed like it and never written back but as its own bits)
+    // lane i is walker base + i (the lanes beyond the end repeat the last walker; they are
+    // computed like it and never written back)
+    std::size_t of[kLanes];
+    State2d* s[kLanes];
     const terrain::Profile* lane_ground[kLanes];
-    for (std::size_t i = 0; i < kLanes; ++i) lane_ground[i] = grounds[base + (i < used ? i : used - 1)];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      of[i] = base + (i < used ? i : used - 1);
+      s[i] = states != nullptr ? states + of[i] : state_of[of[i]];
+      lane_ground[i] = grounds[of[i]];
+    }
     const LaneGrounds ground = lane_grounds(lane_ground);
-    const LaneIndex walker = lane_index(used, stride_doubles<State2d>());
     StateLanes lanes;
     Lanes tau[kNumJoints];
-    lanes.t_s = gather(&s->t_s, walker);
+    lanes.t_s = gather_lanes([&](std::size_t i) { return s[i]->t_s; });
     for (int c = 0; c < kNumCoords; ++c) {
-      lanes.q[c] = gather(&s->q[c], walker);
-      lanes.qd[c] = gather(&s->qd[c], walker);
+      lanes.q[c] = gather_lanes([&](std::size_t i) { return s[i]->q[c]; });
+      lanes.qd[c] = gather_lanes([&](std::size_t i) { return s[i]->qd[c]; });
     }
     for (int cp = 0; cp < kNumContactPoints; ++cp) {
-      lanes.contacts[cp].in_contact = gather_mask(used, [&](std::size_t i) { return s[i].contacts[cp].in_contact; });
-      lanes.contacts[cp].anchor_x_m = gather(&s->contacts[cp].anchor_x_m, walker);
+      lanes.contacts[cp].in_contact = gather_mask(used, [&](std::size_t i) { return s[i]->contacts[cp].in_contact; });
+      lanes.contacts[cp].anchor_x_m = gather_lanes([&](std::size_t i) { return s[i]->contacts[cp].anchor_x_m; });
     }
-    const LaneIndex torque_of = lane_index(used, stride_doubles<Joint6>());
-    for (int j = 0; j < kNumJoints; ++j) tau[j] = gather(&torques[base][j], torque_of);
+    for (int j = 0; j < kNumJoints; ++j) tau[j] = gather_lanes([&](std::size_t i) { return torques[of[i]][j]; });
 
     // step
     EvalLanes ev;
     const LaneMask sane = first_order_step_t<Lanes>(model, &ground, lanes, tau, config, joint_limits, ev);
 
     // scatter
-    scatter(lanes.t_s, &s->t_s, walker);
+    scatter(lanes.t_s, used, [&](std::size_t i, double v) { s[i]->t_s = v; });
     for (int c = 0; c < kNumCoords; ++c) {
-      scatter(lanes.q[c], &s->q[c], walker);
-      scatter(lanes.qd[c], &s->qd[c], walker);
+      scatter(lanes.q[c], used, [&](std::size_t i, double v) { s[i]->q[c] = v; });
+      scatter(lanes.qd[c], used, [&](std::size_t i, double v) { s[i]->qd[c] = v; });
     }
     for (int cp = 0; cp < kNumContactPoints; ++cp) {
-      scatter_mask(lanes.contacts[cp].in_contact, used, [&](std::size_t i, bool v) { s[i].contacts[cp].in_contact = v; });
-      scatter(lanes.contacts[cp].anchor_x_m, &s->contacts[cp].anchor_x_m, walker);
+      scatter_mask(lanes.contacts[cp].in_contact, used, [&](std::size_t i, bool v) { s[i]->contacts[cp].in_contact = v; });
+      scatter(lanes.contacts[cp].anchor_x_m, used, [&](std::size_t i, double v) { s[i]->contacts[cp].anchor_x_m = v; });
     }
     scatter_mask(sane, used, [&](std::size_t i, bool ok) {
       status[base + i] = ok ? StepStatus::ok : StepStatus::diverged;
@@ -155,35 +161,63 @@ namespace lrwalk::model2d {
 
 HWY_EXPORT(step_batch_target);
 
-void step_batch(const core::SimdTarget& target, const Model2d& model,
-                std::span<const terrain::Profile* const> grounds, std::span<State2d> states,
-                std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
-                std::span<StepStatus> status, std::span<DynamicsEval> evals,
-                std::span<ContactFlags> touching, std::span<AnklesX> ankle_x) {
-  const std::size_t n = states.size();
+namespace {
+
+// both step_batch: walker i is states[i] (states not null) or *state_of[i]
+void step_batch_of(const core::SimdTarget& target, const Model2d& model,
+                   std::span<const terrain::Profile* const> grounds, std::size_t n,
+                   State2d* states, State2d* const* state_of, std::span<const Joint6> torques,
+                   const IntegratorConfig& config, bool joint_limits,
+                   std::span<StepStatus> status, std::span<DynamicsEval> evals,
+                   std::span<ContactFlags> touching, std::span<AnklesX> ankle_x) {
   if (grounds.size() != n || torques.size() != n || status.size() != n ||
       (!evals.empty() && evals.size() != n) || (!touching.empty() && touching.size() != n) ||
       (!ankle_x.empty() && ankle_x.size() != n))
     throw std::invalid_argument("step_batch: spans of different sizes");
   for (const terrain::Profile* g : grounds)
     if (g == nullptr) throw std::invalid_argument("step_batch: a walker without ground");
+  if (state_of != nullptr)
+    for (std::size_t i = 0; i < n; ++i)
+      if (state_of[i] == nullptr) throw std::invalid_argument("step_batch: a walker without state");
   if (n == 0) return;
   if (config.method == IntegratorMethod::rk4) {
     for (std::size_t i = 0; i < n; ++i) {
+      State2d& s = states != nullptr ? states[i] : *state_of[i];
       DynamicsEval ev;
-      status[i] = step(model, grounds[i], states[i], torques[i], config, joint_limits, &ev);
+      status[i] = step(model, grounds[i], s, torques[i], config, joint_limits, &ev);
       if (!evals.empty()) evals[i] = ev;
       if (!touching.empty())
         for (int cp = 0; cp < kNumContactPoints; ++cp) touching[i][cp] = ev.contacts[cp].touching;
-      if (!ankle_x.empty()) ankle_x[i] = {ankle_x_m(model, states[i].q, 0), ankle_x_m(model, states[i].q, 1)};
+      if (!ankle_x.empty()) ankle_x[i] = {ankle_x_m(model, s.q, 0), ankle_x_m(model, s.q, 1)};
     }
     return;
   }
   const auto fn = core::target_entry(HWY_DISPATCH_TABLE(step_batch_target), target.hwy_target);
   if (fn == nullptr) throw std::invalid_argument("step_batch: target " + target.name + " not compiled");
-  fn(model, grounds.data(), states.data(), torques.data(), n, config, joint_limits, status.data(),
-     evals.empty() ? nullptr : evals.data(), touching.empty() ? nullptr : touching.data(),
-     ankle_x.empty() ? nullptr : ankle_x.data());
+  fn(model, grounds.data(), states, state_of, torques.data(), n, config, joint_limits,
+     status.data(), evals.empty() ? nullptr : evals.data(),
+     touching.empty() ? nullptr : touching.data(), ankle_x.empty() ? nullptr : ankle_x.data());
+}
+
+}  // namespace
+
+void step_batch(const core::SimdTarget& target, const Model2d& model,
+                std::span<const terrain::Profile* const> grounds, std::span<State2d> states,
+                std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
+                std::span<StepStatus> status, std::span<DynamicsEval> evals,
+                std::span<ContactFlags> touching, std::span<AnklesX> ankle_x) {
+  step_batch_of(target, model, grounds, states.size(), states.data(), nullptr, torques, config,
+                joint_limits, status, evals, touching, ankle_x);
+}
+
+void step_batch(const core::SimdTarget& target, const Model2d& model,
+                std::span<const terrain::Profile* const> grounds,
+                std::span<State2d* const> states, std::span<const Joint6> torques,
+                const IntegratorConfig& config, bool joint_limits, std::span<StepStatus> status,
+                std::span<DynamicsEval> evals, std::span<ContactFlags> touching,
+                std::span<AnklesX> ankle_x) {
+  step_batch_of(target, model, grounds, states.size(), nullptr, states.data(), torques, config,
+                joint_limits, status, evals, touching, ankle_x);
 }
 
 }  // namespace lrwalk::model2d

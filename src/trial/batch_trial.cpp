@@ -79,7 +79,7 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
     }
 
   std::vector<const terrain::Profile*> grounds;
-  std::vector<State2d> states;
+  std::vector<State2d*> states;  // the lanes' own states (their steppers'), stepped in place
   std::vector<Joint6> tau;
   std::vector<StepStatus> status;
   std::vector<ContactFlags> touching;
@@ -132,8 +132,7 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
       Trial2dStepper& s = *l.stepper;
       for (int n = 0; n < kNumNetworks2d; ++n) tau_lane[n] = tau_net[n * stride + k];
       tau[j] = joint_torques(tau_lane, s.roles());
-      s.begin_advance(tau[j]);
-      states[j] = s.state();
+      states[j] = &s.begin_advance(tau[j]);
       grounds[j] = &l.setup.ground;
     }
     step_batch(target, model, grounds, states, tau, physics.integrator, physics.joint_limits,
@@ -144,7 +143,7 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
       const std::size_t k = running[j];
       Trial2dStepper& s = *lane[k].stepper;
       const bool goes_on =
-          s.end_advance(states[j], status[j], touching[j]) == EndReason::none &&
+          s.end_advance(status[j], touching[j]) == EndReason::none &&
           s.begin_step(ankle_x[j]);
       if (goes_on || goes_on_after_end(k)) running[kept++] = k;
     }

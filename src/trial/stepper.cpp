@@ -91,18 +91,18 @@ EndReason Trial2dStepper::advance(const Joint6& tau) {
   return finish_step(step(model_, &ground_, s_, tau, cfg_.integrator, cfg_.joint_limits, &ev_));
 }
 
-void Trial2dStepper::begin_advance(const Joint6& tau) {
+State2d& Trial2dStepper::begin_advance(const Joint6& tau) {
   tau_ = tau;
   q_before_ = s_.q;
   qd_before_ = s_.qd;
   t_before_ = s_.t_s;
   cost_before_ = acc_.torque_cost_Nms;
+  return s_;
 }
 
-EndReason Trial2dStepper::end_advance(const State2d& stepped, StepStatus status,
+EndReason Trial2dStepper::end_advance(StepStatus status,
                                       const std::array<bool, kNumContactPoints>& touching) {
   if (ended()) return reason_;
-  s_ = stepped;
   // only the contacts' touching flags of the step's dynamics are read after it
   for (int c = 0; c < kNumContactPoints; ++c) ev_.contacts[c].touching = touching[c];
   return finish_step(status);

@@ -80,32 +80,10 @@ inline void store_mask(LaneMask m, bool* p) {
   for (std::size_t i = 0; i < kLanes; ++i) p[i] = ((bits >> i) & 1U) != 0;
 }
 
-/// Element offsets (in doubles) of the kLanes walkers of a block of an array of structs.
-struct LaneIndex {
-  alignas(64) std::int64_t v[kLanes];
-};
-/// Walker i of the block at i * stride doubles, the lanes from `used` on repeating the last
-/// walker (their results equal its results, so scattering them writes the same bits twice).
-inline LaneIndex lane_index(std::size_t used, std::size_t stride_doubles) {
-  LaneIndex idx;
-  for (std::size_t i = 0; i < kLanes; ++i)
-    idx.v[i] = static_cast<std::int64_t>((i < used ? i : used - 1) * stride_doubles);
-  return idx;
-}
-// Gathers and scatters are plain loads and stores lane by lane through an aligned buffer, not
-// vgatherqpd / vscatterqpd: those cost ~30 cycles a register on CPUs with the Gather Data
-// Sampling mitigation (perf on BM_WalkerStep: 37 % of a batched step), the scalar moves a few
-// (the same bits either way: data is only moved).
-inline Lanes gather(const double* base, const LaneIndex& i) {
-  alignas(64) double v[kLanes];
-  for (std::size_t k = 0; k < kLanes; ++k) v[k] = base[i.v[k]];
-  return Lanes(hn::Load(LaneTag(), v));
-}
-inline void scatter(Lanes x, double* base, const LaneIndex& i) {
-  alignas(64) double v[kLanes];
-  hn::Store(x.v, LaneTag(), v);
-  for (std::size_t k = 0; k < kLanes; ++k) base[i.v[k]] = v[k];
-}
+// Gathers are plain loads lane by lane through an aligned buffer, not vgatherqpd: that costs ~30
+// cycles a register on CPUs with the Gather Data Sampling mitigation (perf on BM_WalkerStep: 37 %
+// of a batched step went to the gathers and scatters of the walkers' states), the scalar moves a
+// few (the same bits either way: data is only moved).
 /// The double at byte_offset[i] bytes from base in every lane (gather's plain loads).
 inline Lanes gather_bytes(const double* base, hn::Vec<LaneIntTag> byte_offset) {
   alignas(64) std::int64_t off[kLanes];

@@ -29,5 +29,14 @@ void step_batch(const core::SimdTarget& target, const Model2d& model,
                 std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
                 std::span<StepStatus> status, std::span<DynamicsEval> evals = {},
                 std::span<ContactFlags> touching = {}, std::span<AnklesX> ankle_x = {});
+/// step_batch with walker i's state at states[i] (not null; stepped in place): for a driver
+/// whose walkers keep their states in their own objects (trial/batch_trial.cpp's steppers), so
+/// that no state is copied to and from a contiguous array around the step.
+void step_batch(const core::SimdTarget& target, const Model2d& model,
+                std::span<const terrain::Profile* const> grounds,
+                std::span<State2d* const> states, std::span<const Joint6> torques,
+                const IntegratorConfig& config, bool joint_limits, std::span<StepStatus> status,
+                std::span<DynamicsEval> evals = {}, std::span<ContactFlags> touching = {},
+                std::span<AnklesX> ankle_x = {});
 
 }  // namespace lrwalk::model2d

@@ -36,12 +36,13 @@ class Trial2dStepper {
   EndReason advance(const model2d::Joint6& torque_Nm);
 
   /// advance() in two halves around its integrator step, for a driver that steps many walkers
-  /// together (trial/batch_trial.hpp): begin_advance(tau), then the driver steps a copy of state()
-  /// exactly as advance() would (model2d::step_batch gives step()'s bits) and hands the stepped
-  /// state, the step's status and which contact points its dynamics found touching to
-  /// end_advance, which does the rest of advance(). Call begin_advance only while !ended().
-  void begin_advance(const model2d::Joint6& torque_Nm);
-  EndReason end_advance(const model2d::State2d& stepped, model2d::StepStatus status,
+  /// together (trial/batch_trial.hpp): begin_advance(tau) returns the walker's state, which the
+  /// driver steps in place exactly as advance() would (model2d::step_batch gives step()'s bits),
+  /// then end_advance takes the step's status and which contact points its dynamics found
+  /// touching and does the rest of advance(). Call begin_advance only while !ended(), and
+  /// nothing else between the two.
+  model2d::State2d& begin_advance(const model2d::Joint6& torque_Nm);
+  EndReason end_advance(model2d::StepStatus status,
                         const std::array<bool, model2d::kNumContactPoints>& touching);
 
   /// The roles and the raw sensor values (trial::sense) of the step begun last.
