@@ -126,13 +126,16 @@ void run_trials_batched(const core::SimdTarget& target, std::size_t lanes, const
     status.resize(m);
     touching.resize(m);
     ankle_x.resize(m);
+    // (two loops: begin_advance's wide loads of a lane's torques come long after their narrow
+    // stores, which a load right after them would wait for)
     for (std::size_t j = 0; j < m; ++j) {
       const std::size_t k = running[j];
-      Lane& l = lane[k];
-      Trial2dStepper& s = *l.stepper;
-      for (int n = 0; n < kNumNetworks2d; ++n) tau_lane[n] = tau_net[n * stride + k];
-      tau[j] = joint_torques(tau_lane, s.roles());
-      states[j] = &s.begin_advance(tau[j]);
+      for (int net = 0; net < kNumNetworks2d; ++net) tau_lane[net] = tau_net[net * stride + k];
+      tau[j] = joint_torques(tau_lane, lane[k].stepper->roles());
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      Lane& l = lane[running[j]];
+      states[j] = &l.stepper->begin_advance(tau[j]);
       grounds[j] = &l.setup.ground;
     }
     step_batch(target, model, grounds, states, tau, physics.integrator, physics.joint_limits,

@@ -32,16 +32,6 @@ FootContacts foot_contacts(const Model2d& model, const Vec9& q,
                        {ankle_x_m(model, q, 0), ankle_x_m(model, q, 1)});
 }
 
-FootContacts foot_contacts(const std::array<bool, kNumContactPoints>& touching,
-                           const std::array<double, 2>& ankle_x_m) {
-  FootContacts f;
-  f.left = touching[kHeelL] || touching[kToeL];
-  f.right = touching[kHeelR] || touching[kToeR];
-  f.left_ankle_x_m = ankle_x_m[0];
-  f.right_ankle_x_m = ankle_x_m[1];
-  return f;
-}
-
 void sense(const Vec9& q, const Vec9& qd, const control::Roles& roles, std::span<double> raw) {
   SagittalAngles a;
   a.torso = q[kTorso];
@@ -60,19 +50,6 @@ void sense(const Vec9& q, const Vec9& qd, const control::Roles& roles, std::span
   sense_sagittal(a, roles, raw);
   raw[kDoubleStance] = roles.double_stance ? 1.0 : 0.0;
   raw[kBias] = 1.0;
-}
-
-Joint6 joint_torques(std::span<const double> tau, const control::Roles& roles) {
-  Joint6 out;
-  const int st = 3 * static_cast<int>(roles.stance);
-  const int sw = 3 * static_cast<int>(roles.swing());
-  out[st + 0] = tau[kUpperBody];
-  out[sw + 0] = tau[kInterLeg];
-  out[st + 1] = tau[kStanceKnee];
-  out[sw + 1] = tau[kSwingKnee];
-  out[st + 2] = tau[kStanceAnkle];
-  out[sw + 2] = tau[kSwingAnkle];
-  return out;
 }
 
 }  // namespace lrwalk::trial

@@ -37,8 +37,17 @@ FootContacts foot_contacts(
     const std::array<model2d::ContactPointResult, model2d::kNumContactPoints>& contacts);
 /// The same from the touching flags (heel_l, toe_l, heel_r, toe_r) and the ankles' x
 /// (model2d::ankle_x_m of legs 0 and 1; the batched step computes them on its lanes).
-FootContacts foot_contacts(const std::array<bool, model2d::kNumContactPoints>& touching,
-                           const std::array<double, 2>& ankle_x_m);
+/// (Inline, as joint_torques below: a small struct returned through memory from another
+/// translation unit, written in narrow stores and read back in wide loads, stalls the caller.)
+inline FootContacts foot_contacts(const std::array<bool, model2d::kNumContactPoints>& touching,
+                                  const std::array<double, 2>& ankle_x_m) {
+  FootContacts f;
+  f.left = touching[model2d::kHeelL] || touching[model2d::kToeL];
+  f.right = touching[model2d::kHeelR] || touching[model2d::kToeR];
+  f.left_ankle_x_m = ankle_x_m[0];
+  f.right_ankle_x_m = ankle_x_m[1];
+  return f;
+}
 
 /// Raw sensor values (kNumInputs2d, layout order) of state (q, qd) with the given roles.
 void sense(const model2d::Vec9& q, const model2d::Vec9& qd, const control::Roles& roles, std::span<double> raw);
@@ -46,6 +55,15 @@ void sense(const model2d::Vec9& q, const model2d::Vec9& qd, const control::Roles
 /// Joint torques (Joint6: hip, knee, ankle left, then right) from role-ordered network outputs:
 /// stance hip = tau_1 (already isolated by Eq. 6), swing hip = tau_2, knees tau_3/tau_4,
 /// ankles tau_5/tau_6.
-model2d::Joint6 joint_torques(std::span<const double> network_torque_Nm, const control::Roles& roles);
+inline model2d::Joint6 joint_torques(std::span<const double> network_torque_Nm,
+                                     const control::Roles& roles) {
+  const std::span<const double> tau = network_torque_Nm;
+  const bool left = roles.stance == control::Leg::left;  // else the right leg stands
+  model2d::Joint6 out;
+  out << (left ? tau[kUpperBody] : tau[kInterLeg]), (left ? tau[kStanceKnee] : tau[kSwingKnee]),
+      (left ? tau[kStanceAnkle] : tau[kSwingAnkle]), (left ? tau[kInterLeg] : tau[kUpperBody]),
+      (left ? tau[kSwingKnee] : tau[kStanceKnee]), (left ? tau[kSwingAnkle] : tau[kStanceAnkle]);
+  return out;
+}
 
 }  // namespace lrwalk::trial
