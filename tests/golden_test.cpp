@@ -114,16 +114,18 @@ void expect_flame_bootstrap(const std::vector<std::string>& overrides, const Gol
   }
 }
 
+// the original path (ODE's heightfield collider, welded hip links, 5 ms flight grace)
 TEST(Golden, FlameBootstrapOnSlightlyRoughTerrain) {
   expect_flame_bootstrap(
-      {}, {{14.122838187081378, 359.38833324376446, 8.000000000001005, trial::EndReason::time_cap},
+      {"model.grid_contact=false", "model.one_body_pelvis=false", "fall.max_flight=0.005"}, {{14.122838187081378, 359.38833324376446, 8.000000000001005, trial::EndReason::time_cap},
            {14.081620712007977, 358.2786091449782, 8.000000000001005, trial::EndReason::time_cap},
            {9.613882568515834, 247.6270409397254, 5.79600000000027, trial::EndReason::flight}});
 }
 
-// the fast path (docs/MODEL3D.md "Speed"): other physics to rounding, so its own values
+// the fast path (docs/MODEL3D.md "Speed"): other physics to rounding, so its own values (with
+// the 5 ms flight grace they were recorded with)
 TEST(Golden, FlameBootstrapOnSlightlyRoughTerrainFastPath) {
-  expect_flame_bootstrap({"model.grid_contact=true", "model.one_body_pelvis=true"},
+  expect_flame_bootstrap({"fall.max_flight=0.005"},
                          {{14.13692474194576, 359.91279041247805, 8.000000000001005, trial::EndReason::time_cap},
                           {14.077118321211538, 358.0532839044363, 8.000000000001005, trial::EndReason::time_cap},
                           {13.76357085620862, 356.47020219930306, 8.000000000001005, trial::EndReason::time_cap}});

@@ -39,10 +39,15 @@ terrain::Heightfield flat_field(double z = 0.0) {
   return make_field(-1.0, -1.0, 41, 21, 0.1, [z](double, double) { return z; });
 }
 
-// the fast path (docs/MODEL3D.md "Speed")
+// the fast path (docs/MODEL3D.md "Speed"; the default) and the original path
 FlameParams fast_params() {
   FlameParams p;
   p.grid_contact = p.one_body_pelvis = true;
+  return p;
+}
+FlameParams current_params() {
+  FlameParams p;
+  p.grid_contact = p.one_body_pelvis = false;
   return p;
 }
 
@@ -268,9 +273,10 @@ TEST(Model3dAnkleRoll, StaticDeflectionIsTorqueOverStiffness) {
 // angle of the rotation between two unit quaternions (w, x, y, z), and its axis component
 Eigen::Quaterniond quat(const Eigen::Vector4d& q) { return {q[0], q[1], q[2], q[3]}; }
 
+// (on the original path's two welded hip links; the one-body pelvis shares one angle by build)
 TEST(Model3dHipAdduction, BothLegsShareOneAngle) {
   ode_thread_init();
-  FlameWorld w(FlameParams{}, flat_field(), standing_pose());
+  FlameWorld w(current_params(), flat_field(), standing_pose());
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-4.0, 4.0);
   Torque7 tau{};
@@ -305,7 +311,7 @@ TEST(Model3dHipAdduction, BothLegsShareOneAngle) {
 
 // on the current path and on the fast path
 TEST(Model3dStanding, DoubleStanceHoldsItsWeight) {
-  for (const FlameParams& p : {FlameParams{}, fast_params()}) {
+  for (const FlameParams& p : {current_params(), fast_params()}) {
     SCOPED_TRACE(p.grid_contact ? "fast path" : "current path");
     ode_thread_init();
     FlameWorld w(p, flat_field(), standing_pose());
@@ -552,13 +558,13 @@ TEST(Model3dFastPath, GridContactIsOdesHeightfieldContact) {
 // The one-body pelvis is the welded pair of hip links as one body: the same mass, centre of mass
 // and motion (to the solver's rounding) over a swinging start on a bumpy field.
 TEST(Model3dFastPath, OneBodyPelvisMovesLikeTheWeldedPair) {
-  FlameParams one;
+  FlameParams one = current_params();
   one.one_body_pelvis = true;
   ode_thread_init();
   const terrain::Heightfield field = make_field(-1.0, -1.0, 41, 21, 0.1, [](double x, double y) {
     return 0.01 * std::sin(3 * x) * std::cos(2 * y);
   });
-  FlameWorld a(FlameParams{}, field, swinging_pose()), b(one, field, swinging_pose());
+  FlameWorld a(current_params(), field, swinging_pose()), b(one, field, swinging_pose());
   EXPECT_NEAR(a.total_mass_kg(), b.total_mass_kg(), 1e-12);
   std::array<Vec3, kNumBodies> xa, xb;
   std::array<Eigen::Vector4d, kNumBodies> qa, qb;
@@ -605,7 +611,7 @@ std::vector<double> run_trial(int seed, int steps, const FlameParams& params = {
 // trials 0, 1 on the current path, 2, 3 on the fast path
 TEST(Model3dDeterminism, TwoThreadsGiveBitwiseTheSameTrials) {
   constexpr int kTrials = 4, kSteps = 600;
-  const auto params = [](int t) { return t < 2 ? FlameParams{} : fast_params(); };
+  const auto params = [](int t) { return t < 2 ? current_params() : fast_params(); };
   ode_thread_init();
   std::vector<std::vector<double>> serial(kTrials), parallel(kTrials);
   for (int t = 0; t < kTrials; ++t) serial[t] = run_trial(t, kSteps, params(t));

@@ -234,12 +234,16 @@ TEST(Trial3dRun, TheSameTrialGivesTheSameBitsOnOneOrTwoThreads) {
 
 // The flight rule: the strict reading ends a trial at the first step without a foot down; the
 // grace (fall.max_flight) lets the same trajectory go on through contact losses of a few steps,
-// so it never ends earlier, and on some terrain of the shipped walker it ends later.
+// so it never ends earlier, and on some terrain of the shipped walker it ends later. (On the
+// original path, ODE's heightfield collider, where such losses occur; the grid contact of the
+// default path has none on these terrains.)
 TEST(Trial3dRun, FlightGraceOnlyEverLengthensATrial) {
   const control::Genotype g = walker::load_genotype(std::string(LRWALK_SOURCE_DIR) +
                                                      "/configs/genotypes/flame_lpd.yaml");
   Trial3dConfig strict, grace;
+  for (Trial3dConfig* c : {&strict, &grace}) c->model.grid_contact = c->model.one_body_pelvis = false;
   strict.fall.max_flight_s = 0.0;
+  grace.fall.max_flight_s = 0.005;
   strict.time_cap_s = grace.time_cap_s = 8.0;
   int strict_flights = 0, lengthened = 0;
   for (std::uint64_t i = 0; i < 8; ++i) {

@@ -46,8 +46,9 @@ world_erp: 0.2         # ODE default, ordinary joint rows (drift correction of t
 world_cfm: 1.0e-10     # ODE default for double precision
 max_speed: 50                # m/s: any body faster is diverged (assumed sane bound)
 max_angular_speed: 500       # rad/s: likewise
-# The fast path (docs/MODEL3D.md "Speed"): grid_contact takes the sole spheres' contacts from a
-# closed-form sphere-vs-grid collider (the same triangulated surface as ODE's heightfield),
-# one_body_pelvis makes the two welded hip links one body. Off: the original path (its goldens).
-grid_contact: false
-one_body_pelvis: false
+# The fast path (docs/MODEL3D.md "Speed"; the default since session 8): grid_contact takes the
+# sole spheres' contacts from a closed-form sphere-vs-grid collider (the same triangulated surface
+# as ODE's heightfield, but with a contact over convex edges, where ODE's collider has none),
+# one_body_pelvis makes the two welded hip links one body. false/false: the original path.
+grid_contact: true
+one_body_pelvis: true

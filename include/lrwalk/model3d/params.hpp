@@ -136,13 +136,15 @@ struct FlameParams {
   double world_cfm = 1e-10;   ///< CFM of the ordinary joint rows (ODE default, double precision)
   double max_speed_mps = 50;          ///< any body faster than this: diverged
   double max_angular_speed_radps = 500;
-  /// The fast path (docs/MODEL3D.md "Speed"), each part on its own: the sole spheres' contacts
-  /// from the closed-form sphere-vs-grid collider (grid_sphere_contact) instead of ODE's
-  /// heightfield collider (and no ODE heightfield is built) ...
-  bool grid_contact = false;
+  /// The fast path (docs/MODEL3D.md "Speed"), the default since session 8; each part on its own,
+  /// false gives the original path for comparison: the sole spheres' contacts from the
+  /// closed-form sphere-vs-grid collider (grid_sphere_contact) instead of ODE's heightfield
+  /// collider, which finds no contact over a convex edge of the grid (and no ODE heightfield is
+  /// built) ...
+  bool grid_contact = true;
   /// ... and the two hip links as one rigid pelvis body (the same mass and inertia) instead of
   /// two bodies welded by a fixed joint (one body and six constraint rows fewer in dWorldStep).
-  bool one_body_pelvis = false;
+  bool one_body_pelvis = true;
 
   template <class V>
   void visit(V& v) {

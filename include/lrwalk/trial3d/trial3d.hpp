@@ -40,12 +40,12 @@ struct Fall3dConfig {
   /// touch the ground).
   bool body_contact = true;
   /// A flight phase (no foot on the ground, Section 2.4) is a fall once it has lasted longer
-  /// than this, s; 0 is the strict reading (at once). A foot landing or rolling on its four
-  /// corner spheres can lose every contact point for a few 1 ms steps while the walker is not in
-  /// the air (the penalty contact rebounds): with 0, 61 of the bootstrap walker's 100 trials
-  /// ended as "flight", with 5 ms 10 of 40 (docs/MODEL3D.md). 5 ms is 5 steps; a real flight
-  /// phase of a running gait lasts tens of ms.
-  double max_flight_s = 0.005;
+  /// than this, s; 0 (the default) is the paper's rule: at once. With ODE's heightfield collider
+  /// (model.grid_contact: false) a foot rolling over a convex edge of the grid lost every contact
+  /// for a few 1 ms steps while the walker was not in the air, hence the 5 ms grace used until
+  /// session 8; with the closed-form grid contact the grace changes next to nothing
+  /// (docs/MODEL3D.md "Falls").
+  double max_flight_s = 0.0;
   template <class V>
   void visit(V& v) {
     v("min_hip_height", min_hip_height_m, at_least(0, "m"));
