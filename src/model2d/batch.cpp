@@ -43,27 +43,31 @@ LaneMask gather_mask(std::size_t used, Get get) {
   for (std::size_t i = 0; i < kLanes; ++i) bits |= static_cast<unsigned>(get(i < used ? i : used - 1)) << i;
   return mask_from_bits(bits);
 }
+// put(i, lane i) for every lane: the lanes beyond a block's walkers repeat its last walker and
+// hold its bits, so writing them too writes those bits again (no test of each lane against the
+// block's size: the branches cost more than the stores)
 template <class Put>
-void scatter_mask(LaneMask m, std::size_t used, Put put) {
+void scatter_mask(LaneMask m, Put put) {
   const unsigned bits = mask_bits(m);
-  for (std::size_t i = 0; i < used; ++i) put(i, ((bits >> i) & 1U) != 0);
+  for (std::size_t i = 0; i < kLanes; ++i) put(i, ((bits >> i) & 1U) != 0);
 }
 template <class Put>
-void scatter(Lanes x, std::size_t used, Put put) {
+void scatter(Lanes x, Put put) {
   alignas(64) double v[kLanes];
   store(x, v);
-  for (std::size_t i = 0; i < used; ++i) put(i, v[i]);
+  for (std::size_t i = 0; i < kLanes; ++i) put(i, v[i]);
 }
 
-void scatter_eval(const EvalLanes& ev, std::size_t used, DynamicsEval* out) {
+// ev into out[of[i]] (lane i is walker of[i])
+void scatter_eval(const EvalLanes& ev, const std::size_t* of, DynamicsEval* out) {
   for (int c = 0; c < kNumCoords; ++c)
-    scatter(ev.qdd[c], used, [&](std::size_t i, double v) { out[i].qdd[c] = v; });
+    scatter(ev.qdd[c], [&](std::size_t i, double v) { out[of[i]].qdd[c] = v; });
   for (int j = 0; j < kNumJoints; ++j)
-    scatter(ev.limit_torque_Nm[j], used, [&](std::size_t i, double v) { out[i].limit_torque_Nm[j] = v; });
+    scatter(ev.limit_torque_Nm[j], [&](std::size_t i, double v) { out[of[i]].limit_torque_Nm[j] = v; });
   for (int cp = 0; cp < kNumContactPoints; ++cp) {
     const ContactOf<Lanes>& c = ev.contacts[cp];
     const auto field = [&](Lanes x, auto member) {
-      scatter(x, used, [&](std::size_t i, double v) { member(out[i].contacts[cp]) = v; });
+      scatter(x, [&](std::size_t i, double v) { member(out[of[i]].contacts[cp]) = v; });
     };
     field(c.px, [](ContactPointResult& r) -> double& { return r.position_m.x(); });
     field(c.py, [](ContactPointResult& r) -> double& { return r.position_m.y(); });
@@ -77,12 +81,12 @@ void scatter_eval(const EvalLanes& ev, std::size_t used, DynamicsEval* out) {
     field(c.ny, [](ContactPointResult& r) -> double& { return r.normal.y(); });
     field(c.tx, [](ContactPointResult& r) -> double& { return r.tangent.x(); });
     field(c.ty, [](ContactPointResult& r) -> double& { return r.tangent.y(); });
-    scatter_mask(c.touching, used, [&](std::size_t i, bool v) { out[i].contacts[cp].touching = v; });
-    scatter_mask(c.sliding, used, [&](std::size_t i, bool v) { out[i].contacts[cp].sliding = v; });
-    scatter_mask(c.normal_damping, used,
-                 [&](std::size_t i, bool v) { out[i].contacts[cp].normal_damping = v; });
-    scatter_mask(c.tangential_damping, used,
-                 [&](std::size_t i, bool v) { out[i].contacts[cp].tangential_damping = v; });
+    scatter_mask(c.touching, [&](std::size_t i, bool v) { out[of[i]].contacts[cp].touching = v; });
+    scatter_mask(c.sliding, [&](std::size_t i, bool v) { out[of[i]].contacts[cp].sliding = v; });
+    scatter_mask(c.normal_damping,
+                 [&](std::size_t i, bool v) { out[of[i]].contacts[cp].normal_damping = v; });
+    scatter_mask(c.tangential_damping,
+                 [&](std::size_t i, bool v) { out[of[i]].contacts[cp].tangential_damping = v; });
   }
 }
 
@@ -124,27 +128,26 @@ void step_batch_target(const Model2d& model, const terrain::Profile* const* grou
     const LaneMask sane = first_order_step_t<Lanes>(model, &ground, lanes, tau, config, joint_limits, ev);
 
     // scatter
-    scatter(lanes.t_s, used, [&](std::size_t i, double v) { s[i]->t_s = v; });
+    scatter(lanes.t_s, [&](std::size_t i, double v) { s[i]->t_s = v; });
     for (int c = 0; c < kNumCoords; ++c) {
-      scatter(lanes.q[c], used, [&](std::size_t i, double v) { s[i]->q[c] = v; });
-      scatter(lanes.qd[c], used, [&](std::size_t i, double v) { s[i]->qd[c] = v; });
+      scatter(lanes.q[c], [&](std::size_t i, double v) { s[i]->q[c] = v; });
+      scatter(lanes.qd[c], [&](std::size_t i, double v) { s[i]->qd[c] = v; });
     }
     for (int cp = 0; cp < kNumContactPoints; ++cp) {
-      scatter_mask(lanes.contacts[cp].in_contact, used, [&](std::size_t i, bool v) { s[i]->contacts[cp].in_contact = v; });
-      scatter(lanes.contacts[cp].anchor_x_m, used, [&](std::size_t i, double v) { s[i]->contacts[cp].anchor_x_m = v; });
+      scatter_mask(lanes.contacts[cp].in_contact, [&](std::size_t i, bool v) { s[i]->contacts[cp].in_contact = v; });
+      scatter(lanes.contacts[cp].anchor_x_m, [&](std::size_t i, double v) { s[i]->contacts[cp].anchor_x_m = v; });
     }
-    scatter_mask(sane, used, [&](std::size_t i, bool ok) {
-      status[base + i] = ok ? StepStatus::ok : StepStatus::diverged;
+    scatter_mask(sane, [&](std::size_t i, bool ok) {
+      status[of[i]] = ok ? StepStatus::ok : StepStatus::diverged;
     });
-    if (evals != nullptr) scatter_eval(ev, used, evals + base);
+    if (evals != nullptr) scatter_eval(ev, of, evals);
     if (touching != nullptr)
       for (int cp = 0; cp < kNumContactPoints; ++cp)
-        scatter_mask(ev.contacts[cp].touching, used,
-                     [&](std::size_t i, bool v) { touching[base + i][cp] = v; });
+        scatter_mask(ev.contacts[cp].touching, [&](std::size_t i, bool v) { touching[of[i]][cp] = v; });
     if (ankle_x != nullptr)
       for (int side = 0; side < 2; ++side)
-        scatter(ankle_x_t<Lanes>(model, lanes.q, side), used,
-                [&](std::size_t i, double v) { ankle_x[base + i][side] = v; });
+        scatter(ankle_x_t<Lanes>(model, lanes.q, side),
+                [&](std::size_t i, double v) { ankle_x[of[i]][side] = v; });
   }
 }
 
