@@ -19,21 +19,26 @@ namespace {
 struct DenseLanes {
   const ControllerLanes::Arrays& a;
   std::size_t stride, off;
-  int ni;
+  int ni, nn;
   Lanes at(const std::vector<double>& v, std::size_t row) const { return load(&v[row * stride + off]); }
   Lanes scale(int i) const { return at(a.scale, i); }
   Lanes shift(int i) const { return at(a.shift, i); }
   LaneMask blending(Lanes t_s) const { return t_s < t_init(); }
   Lanes t_init() const { return at(a.t_init_s, 0); }
-  // every input in order; an input no lane connects is skipped, elsewhere the unconnected lanes
-  // keep their sum (select), so each lane adds exactly its genotype's sparse row
+  // the inputs some lane of the register's group connects, in order (Arrays::any_input); where
+  // a lane does not connect one, it keeps its sum (select), so each lane adds exactly its
+  // genotype's sparse row in input order
   Lanes row_sum(int n, const Lanes* x, LaneMask blending, Lanes a_blend) const {
     Lanes sum = 0.0;
     const bool any_blending = any_lane(blending);
-    for (int i = 0; i < ni; ++i) {
+    const std::size_t group_row =
+        off / ControllerLanes::kGroupSlots * static_cast<std::size_t>(nn) + static_cast<std::size_t>(n);
+    const int* input = &a.any_input[group_row * static_cast<std::size_t>(ni)];
+    for (int k = 0, end = a.any_count[group_row]; k < end; ++k) {
+      const int i = input[k];
       const std::size_t row = static_cast<std::size_t>(n * ni + i);
       const LaneMask on = at(a.connected, row) != 0.0;
-      if (!any_lane(on)) continue;
+      if (!any_lane(on)) continue;  // a register narrower than the group
       const Lanes walk = at(a.walk, row);
       Lanes w = walk;
       if (any_blending) w = select(blending, (1.0 - a_blend) * at(a.init, row) + a_blend * walk, walk);
@@ -56,7 +61,7 @@ void controllers_target(const ChannelLayout& layout, const ControllerLanes::Arra
   for (std::size_t off = 0; off < slots; off += kLanes) {
     Lanes r[LinearReactiveController::kMaxInputs], out[LinearReactiveController::kMaxInputs];
     for (int i = 0; i < ni; ++i) r[i] = load(raw + static_cast<std::size_t>(i) * stride + off);
-    controller_compute_t<Lanes>(layout, DenseLanes{a, stride, off, ni}, load(t_s + off), r, out);
+    controller_compute_t<Lanes>(layout, DenseLanes{a, stride, off, ni, nn}, load(t_s + off), r, out);
     for (int n = 0; n < nn; ++n) store(out[n], torque + static_cast<std::size_t>(n) * stride + off);
   }
 }
@@ -72,12 +77,8 @@ namespace lrwalk::control {
 
 HWY_EXPORT(controllers_target);
 
-namespace {
-constexpr std::size_t kWidestLanes = 8;  // doubles in the widest register of any target
-}
-
 ControllerLanes::ControllerLanes(const ChannelLayout& layout, std::size_t slots)
-    : layout_(layout), slots_(slots), stride_((slots + kWidestLanes - 1) / kWidestLanes * kWidestLanes) {
+    : layout_(layout), slots_(slots), stride_((slots + kGroupSlots - 1) / kGroupSlots * kGroupSlots) {
   const auto ni = static_cast<std::size_t>(layout.num_inputs());
   const auto nn = static_cast<std::size_t>(layout.num_networks());
   a_.scale.assign(ni * stride_, 0.0);
@@ -90,6 +91,8 @@ ControllerLanes::ControllerLanes(const ChannelLayout& layout, std::size_t slots)
   a_.angle_output.assign(stride_, 0.0);
   a_.kp.assign(nn * stride_, 0.0);
   a_.kd.assign(nn * stride_, 0.0);
+  a_.any_count.assign(stride_ / kGroupSlots * nn, 0);
+  a_.any_input.assign(stride_ / kGroupSlots * nn * ni, 0);
 }
 
 void ControllerLanes::set(std::size_t slot, const LinearReactiveController& controller) {
@@ -121,6 +124,19 @@ void ControllerLanes::set(std::size_t slot, const LinearReactiveController& cont
   for (int n = 0; n < nn; ++n) {
     at(a_.kp, n) = angle ? g.kp[n] : 0.0;
     at(a_.kd, n) = angle ? g.kd[n] : 0.0;
+  }
+  // the inputs the slot's group connects, anew from all its slots
+  const std::size_t group = slot / kGroupSlots;
+  for (int n = 0; n < nn; ++n) {
+    const std::size_t group_row = group * static_cast<std::size_t>(nn) + static_cast<std::size_t>(n);
+    int count = 0;
+    for (int i = 0; i < ni; ++i) {
+      const double* c = &a_.connected[static_cast<std::size_t>(n * ni + i) * stride_ + group * kGroupSlots];
+      bool any = false;
+      for (std::size_t k = 0; k < kGroupSlots; ++k) any = any || c[k] != 0.0;
+      if (any) a_.any_input[group_row * static_cast<std::size_t>(ni) + static_cast<std::size_t>(count++)] = i;
+    }
+    a_.any_count[group_row] = count;
   }
 }
 

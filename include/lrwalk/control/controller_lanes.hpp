@@ -39,7 +39,15 @@ class ControllerLanes {
     std::vector<double> t_init_s;              ///< -inf without gait initiation
     std::vector<double> output_scale, angle_output;  ///< angle_output 1 or 0
     std::vector<double> kp, kd;                ///< [network][slot]
+    /// Per group of kGroupSlots slots and network n (index group * networks + n): how many
+    /// inputs some slot of the group connects (any_count) and which, in input order
+    /// (any_input[(group * networks + n) * inputs + k]), so that a register skips the inputs none
+    /// of its lanes connects without testing each (an LPD row has 3 of 16).
+    std::vector<int> any_count, any_input;
   };
+  /// Slots per group of Arrays::any_count: the widest register's lanes (8 doubles), so that every
+  /// target's register of slots lies in one group.
+  static constexpr std::size_t kGroupSlots = 8;
 
  private:
   ChannelLayout layout_;
