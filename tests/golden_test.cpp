@@ -68,14 +68,14 @@ TEST(Golden, ShippedPaper2dLpdWinners) {
 }
 
 // lrwalk eval configs/genotypes/paper2d/<file> -n 3 --seed 5 --set torque_budget=1000: the shipped
-// FIL walkers: fil_best.yaml (session 4, docs/REPRODUCTION.md E8), the FIL winners of the paper
+// FIL walkers: fil_best.yaml (session 8, docs/REPRODUCTION.md E9), the FIL winners of the paper
 // pipeline, seeds 2 and 3 (sessions 6 and 7: 500 LPD + 3000 FIL generations), and seed 3's
 // post-pruning (SIL) winner (session 7)
 TEST(Golden, ShippedPaper2dFilWalkers) {
   const Golden best[] = {
-      {13.799560694264862, 1000.0145391243848, 8.70920000000638, trial::EndReason::budget},
-      {14.479014629037259, 1000.0014424708825, 9.176400000005291, trial::EndReason::budget},
-      {14.3571770900209, 1000.0255951340731, 9.160400000005328, trial::EndReason::budget}};
+      {17.745018785641992, 1000.0258578989839, 11.655399999999513, trial::EndReason::budget},
+      {17.93137945308671, 975.349660949341, 11.50699999999986, trial::EndReason::flight},
+      {17.208233305042437, 1000.0184572970605, 11.542999999999775, trial::EndReason::budget}};
   const Golden seed2[] = {
       {14.08137258506776, 821.3810110164525, 8.31900000000729, trial::EndReason::flight},
       {3.0891510177654027, 188.49059245163866, 2.3269999999997766, trial::EndReason::flight},

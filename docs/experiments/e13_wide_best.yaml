@@ -1,5 +1,5 @@
-# E13 (docs/REPRODUCTION.md): CMA-ES on C_mt alone (>= 1.3 m/s, level ground) from configs/genotypes/paper2d/fil_best.yaml, wide search, 400 + 250 generations
-# (scripts/dev/cma_cmt.py configs/genotypes/paper2d/fil_best.yaml --flat --terrains 1 --sigma0 0.03 --population 48 --generations 400, then from its best --sigma0 0.02 --generations 250)
+# E13 (docs/REPRODUCTION.md): CMA-ES on C_mt alone (>= 1.3 m/s, level ground) from docs/experiments/e8_winner.yaml, wide search, 400 + 250 generations
+# (scripts/dev/cma_cmt.py docs/experiments/e8_winner.yaml --flat --terrains 1 --sigma0 0.03 --population 48 --generations 400, then from its best --sigma0 0.02 --generations 250)
 # lrwalk genotype: a linear reactive controller (Solomon et al. 2012, Appendix B).
 # Networks: tau_n = sum_i W(n,i) x(i), x = scale * sensor + shift (Eq. 7).
 lrwalk_genotype: 1
