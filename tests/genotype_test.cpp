@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "lrwalk/control/controller.hpp"
 #include "lrwalk/control/genotype_io.hpp"
@@ -190,6 +191,28 @@ TEST(GenotypeFile, MaskFilePathsAreWrittenPortably) {
   EXPECT_EQ(back.mask, own);
   EXPECT_EQ(back.w_walk, h.w_walk);
   EXPECT_EQ(genotype_to_yaml(back), custom);
+}
+
+// The name a stage resolves once (evolve/experiment.cpp) is the one the writer would give, and
+// resolving it again changes nothing: a shipped name, a path to a shipped mask, a mask file path
+// whose connections are not the shipped mask's (custom), and the built-in names.
+TEST(GenotypeFile, PortableMaskNamesAreIdempotent) {
+  const ConnectionMask rsil = mask_by_name("paper_rsil", L());
+  const ConnectionMask fil = ConnectionMask::fil(L());
+  for (const auto& [name, mask, want] :
+       {std::tuple{std::string("configs/masks/paper_rsil.yaml"), rsil, std::string("paper_rsil")},
+        std::tuple{std::string("configs/masks/paper_rsil.yaml"), fil, std::string("custom")},
+        std::tuple{std::string("paper_rsil"), rsil, std::string("paper_rsil")},
+        std::tuple{std::string("fil"), fil, std::string("fil")},
+        std::tuple{std::string("/nowhere/mine.yaml"), fil, std::string("custom")}}) {
+    SCOPED_TRACE(name);
+    const std::string once = portable_mask_name(name, mask, L());
+    EXPECT_EQ(once, want);
+    EXPECT_EQ(portable_mask_name(once, mask, L()), once);
+    Genotype g = random_genotype(mask, OutputMode::torque, 9);
+    g.mask_name = name;
+    EXPECT_NE(genotype_to_yaml(g).find("\nmask: " + once + "\n"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -226,29 +226,23 @@ Genotype load_genotype(const std::string& path, KnownLayouts layouts) {
   return parse_genotype(text, path, layouts);
 }
 
-namespace {
-
-// The mask line of a genotype file, so that the file loads from any working directory: a built-in
-// or shipped mask keeps its name (a path to a shipped mask becomes its name); any other mask file
-// (a path that only resolves from where the experiment ran) becomes `custom`, whose connections
-// are the keys under `walk` (the run directory's config.yaml names the file). Reading the line
-// back gives the same line, so a resumed run writes the same bytes as one never stopped.
-std::string portable_mask_line(const Genotype& g) {
-  const std::string& name = g.mask_name;
+// A mask file that only resolves from where the experiment ran becomes `custom` (the run
+// directory's config.yaml names the file). Reading the line back gives the same line, so a
+// resumed run writes the same bytes as one never stopped.
+std::string portable_mask_name(const std::string& name, const ConnectionMask& mask,
+                               const ChannelLayout& layout) {
   if (name == "lpd" || name == "fil" || name == "custom") return name;
   const std::filesystem::path as_path = name;
   if (as_path.extension() != ".yaml" && !as_path.has_parent_path()) return name;  // a shipped name
   const std::filesystem::path shipped = masks_dir() / (as_path.stem().string() + ".yaml");
   try {
-    if (std::filesystem::exists(shipped) && load_mask(shipped.string(), g.layout) == g.mask)
+    if (std::filesystem::exists(shipped) && load_mask(shipped.string(), layout) == mask)
       return as_path.stem().string();
   } catch (const InputError&) {
     // not a mask of this layout: written as custom below
   }
   return "custom";
 }
-
-}  // namespace
 
 std::string genotype_to_yaml(const Genotype& g) {
   const auto& l = g.layout;
@@ -257,7 +251,7 @@ std::string genotype_to_yaml(const Genotype& g) {
     << "# Networks: tau_n = sum_i W(n,i) x(i), x = scale * sensor + shift (Eq. 7).\n";
   o << "lrwalk_genotype: " << kFormatVersion << "\n";
   o << "model: " << l.model << "\n";
-  o << "mask: " << portable_mask_line(g) << "\n";
+  o << "mask: " << portable_mask_name(g.mask_name, g.mask, g.layout) << "\n";
   o << "output: " << enum_name(g.output) << "\n";
   o << "output_scale: " << fmt(g.output_scale) << "   # "
     << (g.output == OutputMode::torque ? "N m" : "rad") << " per unit of network output\n";

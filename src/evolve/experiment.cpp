@@ -26,19 +26,21 @@ std::vector<Genotype> first_population(const ExperimentConfig& cfg, const RunSta
   const auto& layout = experiment_layout(cfg);
   const int pop_size = cfg.stages[0].strategy.population;
   std::vector<Genotype> population;
+  const auto mask = control::mask_by_name(st.mask, layout);
+  // resolved once here, not at every genotype write (a path to a mask file becomes its portable name)
+  const std::string mask_name = control::portable_mask_name(st.mask, mask, layout);
   if (st.init == StageInit::pd) {
     population = pd_lpd_population(layout, cfg.pd_population, pop_size, seed);
-    const auto mask = control::mask_by_name(st.mask, layout);
     if (!(mask == control::ConnectionMask::lpd(layout)))
       for (auto& g : population) {
         g.mask = mask;
-        g.mask_name = st.mask;
+        g.mask_name = mask_name;
       }
   } else if (st.init == StageInit::bootstrap) {
     const Genotype centre = st.bootstrap_from.empty()
                                 ? s.winners.at(cfg.stages[static_cast<std::size_t>(s.stage) - 1].name)
                                 : walker::load_genotype(st.bootstrap_from);
-    population = bootstrap_population(centre, control::mask_by_name(st.mask, layout), st.mask,
+    population = bootstrap_population(centre, mask, mask_name,
                                       st.bootstrap_sigma, pop_size, seed,
                                       static_cast<std::uint64_t>(s.stage), false);
     if (st.bootstrap_learning_rate)

@@ -35,6 +35,14 @@ Genotype parse_genotype(const std::string& yaml_text, const std::string& name,
                         KnownLayouts layouts);
 /// The genotype as YAML text (round-trips bit-exactly through parse_genotype).
 std::string genotype_to_yaml(const Genotype& g);
+/// The name a genotype file's mask line gives `mask` so that the file loads from any working
+/// directory: a built-in or shipped mask keeps its name (a path to a shipped mask with the same
+/// connections becomes its name); any other mask file becomes `custom`, whose connections are the
+/// keys under `walk`. Idempotent. Reads the shipped mask file only when `name` is a path, so a
+/// stage resolves its mask's name once (evolve/experiment.cpp) and every genotype write after it
+/// is a string compare.
+std::string portable_mask_name(const std::string& name, const ConnectionMask& mask,
+                               const ChannelLayout& layout);
 /// Writes a genotype file atomically.
 void save_genotype(const Genotype& g, const std::string& path);
 
