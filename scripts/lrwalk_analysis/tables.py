@@ -44,23 +44,13 @@ class Table3:
 
     def nonlocal_mean(self):
         """Mean survival of each network's removable connections (Section 3.2's 61%, 51%, ...)."""
-        out = []
-        for j, net in enumerate(NETWORKS):
-            vals = [self.frequency[i, j] for i, inp in enumerate(INPUTS) if not is_fixed(net, inp)]
-            out.append(float(np.mean(vals)))
-        return out
+        return _nonlocal_means(self.frequency)
 
     def agreement(self):
         """How far our survival follows the paper's over the 78 removable connections: the paper's
         mean survival of those kept in at least half of our runs and of the others, and the rank
         correlation (Spearman's rho, ties ranked by their mean) of the two survival tables."""
-        ours, paper = [], []
-        for i, inp in enumerate(INPUTS):
-            for j, net in enumerate(NETWORKS):
-                if not is_fixed(net, inp):
-                    ours.append(self.frequency[i, j])
-                    paper.append(self.paper[i, j])
-        ours, paper = np.asarray(ours), np.asarray(paper)
+        ours, paper = _removable(self.frequency), _removable(self.paper)
         kept = ours >= 0.5
         mean = lambda v: float(np.mean(v)) if len(v) else float("nan")
         ranks = [pd.Series(v).rank().to_numpy() for v in (ours, paper)]
@@ -87,7 +77,7 @@ class Table3:
                 cell = f"{self.frequency[i, j]:.2f} ({self.paper[i, j]:.2f})"
                 cells.append(f"**{cell}**" if is_fixed(net, inp) else cell)
             lines.append(f"| `{inp}` | " + " | ".join(cells) + " |")
-        ours, paper = self.nonlocal_mean(), _paper_nonlocal_mean(self.paper)
+        ours, paper = self.nonlocal_mean(), _nonlocal_means(self.paper)
         lines.append("| non-local kept | " + " | ".join(
             f"{o:.0%} ({p:.0%})" for o, p in zip(ours, paper)) + " |")
         kept, pruned, rho = self.agreement()
@@ -97,9 +87,16 @@ class Table3:
         return "\n".join(lines)
 
 
-def _paper_nonlocal_mean(paper):
-    return [float(np.mean([paper[i, j] for i, inp in enumerate(INPUTS) if not is_fixed(net, inp)]))
-            for j, net in enumerate(NETWORKS)]
+def _removable(table, network=None):
+    """A (16 inputs, 6 networks) table's entries at the removable (non-local) connections,
+    input-major; only network `network`'s if given."""
+    return np.asarray([table[i, j] for i, inp in enumerate(INPUTS) for j, net in enumerate(NETWORKS)
+                       if network in (None, j) and not is_fixed(net, inp)])
+
+
+def _nonlocal_means(table):
+    """Each network's mean over its removable connections."""
+    return [float(np.mean(_removable(table, j))) for j in range(len(NETWORKS))]
 
 
 def table3(runs: list[Run], paper: PaperResults):

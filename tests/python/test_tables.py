@@ -32,7 +32,7 @@ def test_paper_table3_values_as_printed():
     assert cell("dphi_k_sw", "upper_body") == 0.84 and cell("dphi_k_sw", "inter_leg") == 0.12
     assert cell("DS", "swing_ankle") == 0.0 and cell("dphi_t_st", "stance_ankle") == 0.96
     # Section 3.2: networks 1, 2, 5 keep 61%, 51%, 66% of their non-local connections on average
-    means = tables._paper_nonlocal_mean(f)
+    means = tables._nonlocal_means(f)
     assert [round(100 * means[j]) for j in (0, 1, 4)] == [61, 51, 66]
 
 
