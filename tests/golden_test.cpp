@@ -30,7 +30,21 @@ void expect_golden(const trial::TrialOutcome& o, const Golden& g, int i) {
   EXPECT_EQ(o.reason, g.reason);
 }
 
+// the first three trials of an evaluation
+void expect_golden(const std::vector<trial::TrialOutcome>& out, const Golden (&golden)[3]) {
+  ASSERT_GE(out.size(), 3u);
+  for (int i = 0; i < 3; ++i) expect_golden(out[static_cast<std::size_t>(i)], golden[i], i);
+}
+
 const std::string kRoot = LRWALK_SOURCE_DIR;
+
+// lrwalk eval configs/genotypes/paper2d/<file> -n 3 --seed 5 (with cfg's --set)
+void expect_shipped_2d(const std::string& file, const trial::TrialConfig& cfg,
+                       const Golden (&golden)[3]) {
+  SCOPED_TRACE(file);
+  const auto g = walker::load_genotype(kRoot + "/configs/genotypes/paper2d/" + file);
+  expect_golden(trial::evaluate_on_terrains(g, cfg, 5, 3, 2), golden);
+}
 
 // lrwalk eval docs/results/paper_lpd_winner_seed1.yaml -n 6 --seed 5 --set model.hip_limit.kp=100
 //   --set model.hip_limit.kd=5 (and knee 300/15, ankle 5/0.25) (trials 0, 1, 2): the session-1
@@ -40,12 +54,11 @@ TEST(Golden, PaperLpdWinnerOnPaperTerrain) {
   const auto cfg = trial::load_trial_config(
       "", {"model.hip_limit.kp=100", "model.hip_limit.kd=5", "model.knee_limit.kp=300",
            "model.knee_limit.kd=15", "model.ankle_limit.kp=5", "model.ankle_limit.kd=0.25"});
-  const auto out = trial::evaluate_on_terrains(g, cfg, 5, 3, 2);
   const Golden golden[] = {
       {8.202721671822905, 1175.102806958274, 5.454400000002662, trial::EndReason::flight},
       {17.390012786450118, 2048.8222765586384, 9.785200000003872, trial::EndReason::flight},
       {26.069140202544467, 3000.004222124585, 14.322199999993298, trial::EndReason::budget}};
-  for (int i = 0; i < 3; ++i) expect_golden(out[static_cast<std::size_t>(i)], golden[i], i);
+  expect_golden(trial::evaluate_on_terrains(g, cfg, 5, 3, 2), golden);
 }
 
 // lrwalk eval configs/genotypes/paper2d/lpd_seed<S>.yaml -n 3 --seed 5: the shipped LPD winners
@@ -59,12 +72,8 @@ TEST(Golden, ShippedPaper2dLpdWinners) {
       {8.88781493876002, 1074.616477113952, 5.737400000003259, trial::EndReason::hip_low},
       {27.162749081878445, 3000.015503582087, 15.344799999990915, trial::EndReason::budget},
       {26.17246795689904, 3000.003869135988, 15.58259999999036, trial::EndReason::budget}};
-  for (const auto& [file, golden] : {std::pair{"lpd_seed2.yaml", seed2}, std::pair{"lpd_seed3.yaml", seed3}}) {
-    SCOPED_TRACE(file);
-    const auto g = walker::load_genotype(kRoot + "/configs/genotypes/paper2d/" + file);
-    const auto out = trial::evaluate_on_terrains(g, trial::TrialConfig{}, 5, 3, 2);
-    for (int i = 0; i < 3; ++i) expect_golden(out[static_cast<std::size_t>(i)], golden[i], i);
-  }
+  expect_shipped_2d("lpd_seed2.yaml", trial::TrialConfig{}, seed2);
+  expect_shipped_2d("lpd_seed3.yaml", trial::TrialConfig{}, seed3);
 }
 
 // lrwalk eval configs/genotypes/paper2d/<file> -n 3 --seed 5 --set torque_budget=1000: the shipped
@@ -89,13 +98,10 @@ TEST(Golden, ShippedPaper2dFilWalkers) {
       {19.426733432182377, 1000.0006664362521, 11.704799999999398, trial::EndReason::budget},
       {18.927362821130153, 1000.0000292959148, 11.688199999999437, trial::EndReason::budget}};
   const auto cfg = trial::load_trial_config("", {"torque_budget=1000"});
-  for (const auto& [file, golden] : {std::pair{"fil_best.yaml", best}, std::pair{"fil_seed2.yaml", seed2},
-                                     std::pair{"fil_seed3.yaml", seed3}, std::pair{"sil_seed3.yaml", sil3}}) {
-    SCOPED_TRACE(file);
-    const auto g = walker::load_genotype(kRoot + "/configs/genotypes/paper2d/" + file);
-    const auto out = trial::evaluate_on_terrains(g, cfg, 5, 3, 2);
-    for (int i = 0; i < 3; ++i) expect_golden(out[static_cast<std::size_t>(i)], golden[i], i);
-  }
+  expect_shipped_2d("fil_best.yaml", cfg, best);
+  expect_shipped_2d("fil_seed2.yaml", cfg, seed2);
+  expect_shipped_2d("fil_seed3.yaml", cfg, seed3);
+  expect_shipped_2d("sil_seed3.yaml", cfg, sil3);
 }
 
 // lrwalk eval configs/genotypes/flame_lpd.yaml -c configs/trial/paper3d.yaml -n 3 --seed 5
