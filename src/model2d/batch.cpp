@@ -100,7 +100,7 @@ void step_batch_target(const Model2d& model, const terrain::Profile* const* grou
   for (std::size_t base = 0; base < n; base += kLanes) {
     const std::size_t used = n - base < kLanes ? n - base : kLanes;
     // lane i is walker base + i (the lanes beyond the end repeat the last walker; they are
-    // computed like it and never written back)
+    // computed like it and written back as its own bits again, see scatter_mask)
     std::size_t of[kLanes];
     State2d* s[kLanes];
     const terrain::Profile* lane_ground[kLanes];
