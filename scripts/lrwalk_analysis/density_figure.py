@@ -1,6 +1,7 @@
-"""Figure 6: kinematics density over strides (Section 3.4). For each of the seven role-based
-angles, a 2D histogram of angle against % of stride over all strides, each time slice normalised
-to its most frequent state (white = most frequent), as in the paper's figure."""
+"""Figure 6: kinematics density over strides (Section 3.4), and its 3D twin, Figure 8 (Section
+3.5.2). For each role-based angle (Figure 6's seven; Figure 8 adds the hip adduction and the torso
+roll), a 2D histogram of angle against % of stride over all strides, each time slice normalised
+to its most frequent state (white = most frequent), as in the paper's figures."""
 
 from __future__ import annotations
 
@@ -9,13 +10,14 @@ import dataclasses
 import numpy as np
 import pandas as pd
 
-from .strides import ROLE_ANGLES, kinematics_strides, stride_curves
+from .strides import ROLE_ANGLES, ROLE_ANGLES_3D, kinematics_strides, stride_curves
 from .style import plt, save
 
 TITLES = {"phi_b": r"$\phi_b$ (upper body)", "phi_t_st": r"$\phi_{t,st}$ (stance thigh)",
           "phi_il": r"$\phi_{il}$ (inter-leg)", "phi_k_st": r"$\phi_{k,st}$ (stance knee)",
           "phi_k_sw": r"$\phi_{k,sw}$ (swing knee)", "phi_a_st": r"$\phi_{a,st}$ (stance ankle)",
-          "phi_a_sw": r"$\phi_{a,sw}$ (swing ankle)"}
+          "phi_a_sw": r"$\phi_{a,sw}$ (swing ankle)",
+          "phi_add": r"$\phi_{add}$ (hip adduction)", "phi_roll": r"$\phi_{roll}$ (upper-body roll)"}
 
 #: Strides shorter or longer than this are not walking (a stumble, a shuffle), s.
 STRIDE_RANGE_S = (0.2, 2.0)
@@ -27,9 +29,14 @@ POINTS_PER_STRIDE = 100
 @dataclasses.dataclass
 class StrideSet:
     """Many strides' role angles, each resampled at POINTS_PER_STRIDE phases."""
-    curves: np.ndarray        # (strides, POINTS_PER_STRIDE, 7), rad
+    curves: np.ndarray        # (strides, POINTS_PER_STRIDE, angles), rad
     trials: int
     roles: str
+    names: tuple[str, ...] = ROLE_ANGLES   # the angles, in the curves' last axis
+
+    @property
+    def is_3d(self) -> bool:
+        return self.names == ROLE_ANGLES_3D
 
     @property
     def strides(self) -> int:
@@ -42,7 +49,7 @@ class StrideSet:
         return np.tile(p, self.strides)
 
     def angle(self, name) -> np.ndarray:
-        return self.curves[:, :, ROLE_ANGLES.index(name)].reshape(-1)
+        return self.curves[:, :, self.names.index(name)].reshape(-1)
 
 
 def trial_strides(kin: pd.DataFrame, fell=False, roles="stride", skip_first=1) -> np.ndarray:
@@ -57,9 +64,12 @@ def trial_strides(kin: pd.DataFrame, fell=False, roles="stride", skip_first=1) -
 
 
 def stride_set(per_trial: list[np.ndarray], roles="stride") -> StrideSet:
+    """The strides of several trials (each an array of trial_strides), 2D or 3D by their angles."""
+    n_angles = per_trial[0].shape[-1] if per_trial else len(ROLE_ANGLES)
+    names = ROLE_ANGLES_3D if n_angles == len(ROLE_ANGLES_3D) else ROLE_ANGLES
     curves = [c for c in per_trial if len(c)]
-    empty = np.zeros((0, POINTS_PER_STRIDE, len(ROLE_ANGLES)))
-    return StrideSet(np.concatenate(curves) if curves else empty, len(per_trial), roles)
+    empty = np.zeros((0, POINTS_PER_STRIDE, len(names)))
+    return StrideSet(np.concatenate(curves) if curves else empty, len(per_trial), roles, names)
 
 
 def collect_strides(trials: list[pd.DataFrame], fell: list[bool] | None = None, roles="stride",
@@ -82,9 +92,13 @@ def slice_normalised_histogram(phase, values, phase_bins=50, value_bins=60, valu
     return h.T, xe, ye
 
 
-def plot_density(ss: StrideSet, out_dir, stem="figure6_density", subtitle=""):
-    fig, axes = plt.subplots(2, 4, figsize=(11.0, 5.2))
-    for ax, name in zip(axes.flat, ROLE_ANGLES):
+def plot_density(ss: StrideSet, out_dir, stem=None, subtitle=""):
+    """Figure 6 (figure6_density.png/.svg) or, for a 3D trial's strides, Figure 8
+    (figure8_density)."""
+    stem = stem or ("figure8_density" if ss.is_3d else "figure6_density")
+    cols = (len(ss.names) + 2) // 2            # one panel more for the legend
+    fig, axes = plt.subplots(2, cols, figsize=(2.75 * cols, 5.2))
+    for ax, name in zip(axes.flat, ss.names):
         deg = np.degrees(ss.angle(name))
         h, xe, ye = slice_normalised_histogram(ss.phase, deg)
         ax.imshow(h, origin="lower", aspect="auto", cmap="gray", vmin=0, vmax=1,
@@ -100,7 +114,7 @@ def plot_density(ss: StrideSet, out_dir, stem="figure6_density", subtitle=""):
               + ("stance foot: the foot whose\nheel strike opens the stride" if ss.roles == "stride"
                  else "stance foot: the controller's\nstance column") + subtitle,
               va="top", fontsize=8, transform=info.transAxes)
-    fig.suptitle("Figure 6: kinematics over strides (stride = heel strike to the other foot's "
-                 "heel strike)", fontsize=10)
+    fig.suptitle(f"Figure {8 if ss.is_3d else 6}: {'3D ' if ss.is_3d else ''}kinematics over strides "
+                 "(stride = heel strike to the other foot's heel strike)", fontsize=10)
     fig.tight_layout()
     return save(fig, out_dir, stem)

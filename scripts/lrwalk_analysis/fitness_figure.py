@@ -109,7 +109,8 @@ def curve_groups(runs: list[Run]) -> list[CurveGroup]:
     return groups
 
 
-def plot_fitness(groups: list[CurveGroup], out_dir, stem="figure4_fitness"):
+def plot_fitness(groups: list[CurveGroup], out_dir, figure=4):
+    """Figure 4 (the 2D pipeline) or Figure 7 (a 3D run's stages): figure<N>_fitness.png/.svg."""
     fig, ax = plt.subplots(figsize=(8.0, 4.2))
     colours = [("#1d3557", "#e07a1f"), ("#2a9d3a", "#9b2226"), ("#6a4c93", "#8d6e53")]
     for gi, g in enumerate(groups):
@@ -139,9 +140,9 @@ def plot_fitness(groups: list[CurveGroup], out_dir, stem="figure4_fitness"):
     sd_note = "±1 sd across runs" if any(len(g.runs) > 1 for g in groups) else "one run: no sd band"
     ax.set_xlabel("generation (pruning phase rescaled to its mean length)"
                   if any(s.rescaled for g in groups for s in g.spans) else "generation")
-    ax.set_ylabel("fitness (m walked; LPD ×1/3)")
-    ax.set_title(f"Figure 4: fitness over generations ({n_runs} run{'s' if n_runs != 1 else ''}, "
+    ax.set_ylabel("fitness (m walked; LPD ×1/3)" if figure == 4 else "fitness (m walked)")
+    ax.set_title(f"Figure {figure}: fitness over generations ({n_runs} run{'s' if n_runs != 1 else ''}, "
                  f"{sd_note})", pad=22)
     ax.set_xlim(0, max(g.max_fitness.shape[1] for g in groups) - 1 if groups else 1)
     ax.legend(loc="best", fontsize=8, frameon=False)
-    return save(fig, out_dir, stem)
+    return save(fig, out_dir, f"figure{figure}_fitness")

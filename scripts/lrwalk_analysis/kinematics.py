@@ -177,6 +177,19 @@ def trial_config_for(run: Run, stage: Stage) -> dict:
     return trial
 
 
+def trial3d_config_for(run: Run, stage: Stage) -> dict:
+    """The trial config a 3D stage's winner is judged with: the run's resolved ``trial3d:``
+    section with the stage's torque budget, on the stage's tournament terrain (the paper's 2 %
+    terrain for the curriculum, Section 3.5.2), else the stage's terrain, else the run's."""
+    trial = dict(run.config.get("trial3d") or {})
+    if stage.torque_budget_Nms is not None:
+        trial["torque_budget"] = stage.torque_budget_Nms
+    terrain = (stage.config.get("tournament") or {}).get("terrain") or stage.config.get("terrain")
+    if terrain:
+        trial["terrain"] = {"preset": terrain}
+    return trial
+
+
 @dataclasses.dataclass
 class EvalTrial:
     """One trial run by :func:`run_trials`: its lrwalk outcome row and its kinematics files."""

@@ -1,6 +1,6 @@
-"""``scripts/report RUN_DIR [RUN_DIR ...] --out REPORT_DIR``: the paper's 2D figures and tables
-(Figures 4-6, Tables 3-5) from lrwalk run directories, PNG + SVG, embedded in REPORT_DIR/report.md
-with the paper's values beside ours. An item whose inputs are missing is left out with a line
+"""``scripts/report RUN_DIR [RUN_DIR ...] --out REPORT_DIR``: the paper's figures and tables from
+lrwalk run directories (2D runs: Figures 4-6, Tables 3-5; 3D runs: Figures 7-8), PNG + SVG,
+embedded in REPORT_DIR/report.md with the paper's values beside ours. An item whose inputs are missing is left out with a line
 saying why; the report itself never fails for that."""
 
 from __future__ import annotations
@@ -19,17 +19,20 @@ from .kinematics import (
     EvalTrial,
     config_path_for,
     default_lrwalk_binary,
+    kinematics_is_3d,
     load_kinematics,
+    load_kinematics3d,
     load_terrain,
     run_trials,
     terrain_path_for,
+    trial3d_config_for,
     trial_config_for,
     write_trial_config,
 )
 from .paper import DEFAULT_PATH as PAPER_PATH
 from .paper import load_paper_results
 from .rundir import Run, RunDirError, find_runs
-from .strides import gait_metrics
+from .strides import gait_metrics, kinematics_heel_strikes
 
 
 def parse_args(argv):
@@ -39,16 +42,19 @@ def parse_args(argv):
                    help="lrwalk evolve run directories (or folders of seed_* runs)")
     p.add_argument("--out", required=True, metavar="REPORT_DIR", help="where report.md and the figures go")
     p.add_argument("--kinematics", nargs="+", metavar="K.csv",
-                   help="kinematics of lrwalk eval to use for Figures 5 and 6 (the first for Figure 5) "
-                        "instead of running lrwalk eval")
+                   help="kinematics of lrwalk eval to use for Figures 5 and 6 (the first for Figure 5), "
+                        "or, 3D trials', for Figure 8, instead of running lrwalk eval")
     p.add_argument("--stage", help="stage whose winner walks for Figures 5-6 (default: fil, as in the "
-                                   "paper, else the first stage whose winner has gait initiation)")
+                                   "paper, else the first stage whose winner has gait initiation) and for "
+                                   "Figure 8 (default: a 3D run's last stage, the curriculum in the paper)")
     p.add_argument("--strides-trials", type=int, default=20, metavar="N",
-                   help="trials (fresh terrains) of kinematics for Figure 6 (default 20; the paper: 5000)")
+                   help="trials (fresh terrains) of kinematics for Figures 6 and 8 (default 20; the paper: "
+                        "5000 and 1000)")
     p.add_argument("--eval-seed", type=int, default=1000, metavar="S",
                    help="terrain seed of the first of those trials; trial i uses S+i (default 1000)")
-    p.add_argument("--kinematics-every", type=int, default=10, metavar="N",
-                   help="record every N-th 0.2 ms step (default 10: 500 Hz)")
+    p.add_argument("--kinematics-every", type=int, default=None, metavar="N",
+                   help="record every N-th simulation step (default: 10 of the 2D walker's 0.2 ms, "
+                        "500 Hz; 2 of the 3D walker's 1 ms, 500 Hz)")
     p.add_argument("--roles", choices=("stride", "controller"), default="stride",
                    help="Figure 6's stance foot: the foot whose heel strike opens the stride (default) "
                         "or the controller's stance column")
@@ -81,12 +87,14 @@ class TrialPool:
         self.ok, self.fell = [], []          # per trial: strides (n, points, 7)
         self.n = self.n_ok = self.max_strikes = 0
         self.film: TrialData | None = None
+        self.first_command = ""               # the lrwalk eval command of the first trial
 
     def add(self, td: TrialData) -> bool:
         """Adds a trial; True if it became the filmstrip's trial."""
         self.n += 1
         self.n_ok += not td.fell
-        self.max_strikes = max(self.max_strikes, gait_metrics(td.kinematics).heel_strikes)
+        self.first_command = self.first_command or td.command
+        self.max_strikes = max(self.max_strikes, len(kinematics_heel_strikes(td.kinematics)))
         (self.fell if td.fell else self.ok).append(density_figure.trial_strides(td.kinematics, td.fell, self.roles))
         better = (self.film is None or (self.film.fell and not td.fell) or
                   (self.film.fell and td.fell and td.kinematics["t"].iloc[-1] > self.film.kinematics["t"].iloc[-1]))
@@ -131,19 +139,22 @@ def choose_stage(runs: list[Run], wanted: str | None):
 
 
 def fitness_section(runs, out):
+    """Figure 4 of the 2D runs, or Figure 7 when every run is a 3D one."""
+    figure = 7 if runs and all(r.is_3d for r in runs) else 4
+    title = f"Figure {figure}: fitness over generations"
     groups = fitness_figure.curve_groups(runs)
     if not groups:
-        return Section("Figure 4: fitness over generations",
-                       "*Left out: no run has a generations.csv with any generation.*")
-    paths = fitness_figure.plot_fitness(groups, out)
-    lines = [_img(paths, "Figure 4"), ""]
+        return Section(title, "*Left out: no run has a generations.csv with any generation.*")
+    paths = fitness_figure.plot_fitness(groups, out, figure)
+    lines = [_img(paths, f"Figure {figure}"), ""]
     for g in groups:
         spans = ", ".join(f"{s.name} {s.length}" + (f" (rescaled from {min(s.lengths)}–{max(s.lengths)})"
                                                     if s.rescaled else "") for s in g.spans)
         lines.append(f"- {len(g.runs)} run(s) {', '.join(g.runs)}: generations per stage {spans}.")
-    lines.append("- LPD fitness is scaled by 1/3 (three times the torque budget, Section 3.1); "
+    lines.append(("- LPD fitness is scaled by 1/3 (three times the torque budget, Section 3.1); "
+                  if figure == 4 else "- ") +
                  "bands: ±1 sd across runs of the generation's maximum and mean fitness.")
-    return Section("Figure 4: fitness over generations", "\n".join(lines))
+    return Section(title, "\n".join(lines))
 
 
 def _trial_row(t: EvalTrial, m):
@@ -169,27 +180,35 @@ def main(argv=None) -> int:
     sections: list[Section] = []
     notes: list[str] = []
 
-    # ---- Figure 4
+    # ---- Figure 4 (2D) or 7 (3D)
     sections.append(fitness_section(runs, out))
+
+    given = [Path(k) for k in args.kinematics or []]
+    given3d = [k for k in given if kinematics_is_3d(k)]
+    given2d = [k for k in given if k not in given3d]
+    runs2d = [r for r in runs if not r.is_3d]
+    runs3d = [r for r in runs if r.is_3d]
+    if runs3d or given3d:
+        sections.append(figure8_section(runs3d, given3d, args, out))
+    if not (runs2d or given2d):
+        write_markdown(out / "report.md", runs, sections, argv if argv is not None else sys.argv[1:])
+        print(f"scripts/report: wrote {out / 'report.md'}")
+        return 0
 
     # ---- the trials for Figures 5 and 6, read one at a time
     pool = TrialPool(args.roles)
     kdir = out / "kinematics"
     kin_why = None
     walker, walker_note = None, ""
-    if args.kinematics:
-        for k in args.kinematics:
-            pool.add(TrialData(load_kinematics(k), load_terrain(terrain_path_for(k)), False, Path(k), f"`{k}`"))
+    if given2d:
+        for k in given2d:
+            pool.add(TrialData(load_kinematics(k), load_terrain(terrain_path_for(k)), False, k, f"`{k}`"))
         walker = f"the given kinematics ({pool.n} file(s))"
     else:
-        run, stage, why = choose_stage(runs, args.stage)
+        run, stage, why = choose_stage(runs2d, args.stage)
         binary = args.lrwalk or default_lrwalk_binary()
         if run is None:
             kin_why = why
-        elif run.config.get("trial3d"):
-            kin_why = ("a 3D run (`trial3d`): Figures 5 and 6 are of the 2D walker's sagittal "
-                       "kinematics; watch a 3D trial with `lrwalk eval ... --kinematics K.csv` and "
-                       "`scripts/view K.csv`")
         elif not binary.is_file():
             kin_why = f"the lrwalk binary {binary} is not built (scripts/build.sh), or pass --kinematics"
         else:
@@ -197,7 +216,7 @@ def main(argv=None) -> int:
             seeds = range(args.eval_seed, args.eval_seed + max(1, args.strides_trials))
             cfg = write_trial_config(trial_config_for(run, stage), out / f"trial_config_{stage.name}.yaml")
             check = []
-            for t in run_trials(binary, genotype, cfg, seeds, kdir, every=args.kinematics_every):
+            for t in run_trials(binary, genotype, cfg, seeds, kdir, every=args.kinematics_every or 10):
                 kin = load_kinematics(t.kinematics)
                 check.append(_trial_row(t, gait_metrics(kin)))
                 td = TrialData(kin, load_terrain(t.terrain), bool(t.outcome["fell"]), t.kinematics,
@@ -309,6 +328,70 @@ def main(argv=None) -> int:
     return 0
 
 
+def choose_stage3d(runs3d: list[Run], wanted: str | None):
+    """(run, stage, note) whose winner walks for Figure 8: the stage asked for, else the last
+    finished stage of the first 3D run that has one (the curriculum's, as in the paper's Section
+    3.5.2). (None, None, reason) if there is none."""
+    finished = [(r, s) for r in runs3d for s in r.stages if s.complete]
+    if wanted:
+        pick = next(((r, s) for r, s in finished if s.name == wanted), None)
+        return (*pick, "") if pick else (None, None, f"no 3D run has a finished stage '{wanted}'")
+    for r in runs3d:
+        done = [s for s in r.stages if s.complete]
+        if done:
+            return r, done[-1], ""
+    return None, None, "no 3D run has a finished stage (no best_<stage>.yaml)"
+
+
+def figure8_section(runs3d: list[Run], given3d: list[Path], args, out: Path) -> Section:
+    """Figure 8: the 3D walker's kinematics density over strides, from the given 3D kinematics or
+    from the winner of a 3D run's stage on --strides-trials fresh terrains (lrwalk eval)."""
+    title = "Figure 8: 3D kinematics density over strides"
+    pool = TrialPool(args.roles)
+    if given3d:
+        for k in given3d:
+            pool.add(TrialData(load_kinematics3d(k), None, False, k, f"`{k}`"))
+        walker = f"the given 3D kinematics ({pool.n} file(s))"
+    else:
+        run, stage, why = choose_stage3d(runs3d, args.stage)
+        binary = args.lrwalk or default_lrwalk_binary()
+        if run is None:
+            return Section(title, f"*Left out: {why}.*")
+        if not binary.is_file():
+            return Section(title, f"*Left out: the lrwalk binary {binary} is not built (scripts/build.sh), "
+                                  "or pass --kinematics.*")
+        genotype = run.path / f"best_{stage.name}.yaml"
+        seeds = range(args.eval_seed, args.eval_seed + max(1, args.strides_trials))
+        trial = trial3d_config_for(run, stage)
+        cfg = write_trial_config(trial, out / f"trial_config_{stage.name}.yaml")
+        kdir = out / "kinematics3d"
+        for t in run_trials(binary, genotype, cfg, seeds, kdir, every=args.kinematics_every or 2):
+            pool.add(TrialData(load_kinematics3d(t.kinematics), None, bool(t.outcome["fell"]), t.kinematics,
+                               f"terrain seed {t.seed}", t.command))
+            if not args.keep_kinematics:
+                t.remove_files()
+        if not args.keep_kinematics and kdir.is_dir() and not any(kdir.iterdir()):
+            kdir.rmdir()
+        terrain = (trial.get("terrain") or {}).get("preset", "")
+        walker = (f"the winner of stage `{stage.name}` of run `{run.label}` (`{genotype}`), {pool.n} "
+                  f"trial(s) on fresh `{terrain}` terrains, seeds {seeds.start}–{seeds.stop - 1} "
+                  f"(`{cfg.name}`; the first: `{pool.first_command}`)")
+    ss, note = pool.stride_set()
+    if ss.strides == 0:
+        return Section(title, f"*Left out: no walking stride after the first in the {pool.n} trial(s) of "
+                              f"{walker} ({pool.n_ok} without a fall; at most {pool.max_strikes} heel strikes "
+                              "in a trial).*")
+    paths = density_figure.plot_density(ss, out)
+    return Section(title, _img(paths, "Figure 8") + "\n\n" +
+                   f"Walker: {walker}. {ss.strides} strides from {note} (the paper: one typical "
+                   "controller on 1000 rough terrains, no falls included; more with `--strides-trials N`). "
+                   "The first stride of every trial is left out; every stride is resampled to 100 points. "
+                   "φ_t,st and φ_il are the thigh pitches as the 3D controller senses them (Eqs. 1–2); "
+                   "φ_add and φ_roll are signed to the stance side (Section 4.2). "
+                   + ("Stance foot: the foot whose heel strike opens the stride." if args.roles == "stride"
+                      else "Stance foot: the controller's `stance` column."))
+
+
 def _stride_check_text(df: pd.DataFrame) -> str:
     same = int((df["our_heel_strikes"] == df["lrwalk_heel_strikes"]).sum())
     dl = (df["our_step_length_m"] - df["lrwalk_step_length_m"]).abs().max()
@@ -320,7 +403,7 @@ def _stride_check_text(df: pd.DataFrame) -> str:
 
 
 def write_markdown(path: Path, runs: list[Run], sections: list[Section], argv):
-    lines = ["# lrwalk report: the paper's 2D figures and tables", "",
+    lines = ["# lrwalk report: the paper's figures and tables", "",
              f"Made with `scripts/report {shlex.join(map(str, argv))}`. Paper values: "
              "Solomon, Locascio & Hartmann (2012), from `docs/paper-results.yaml`.", "",
              "| run | stages (finished ✓) | generations |", "|---|---|---|"]

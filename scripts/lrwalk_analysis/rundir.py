@@ -70,6 +70,11 @@ class Run:
     def label(self) -> str:
         return self.path.name
 
+    @property
+    def is_3d(self) -> bool:
+        """A run of the 3D (Flame) walker: its config has a ``trial3d:`` section."""
+        return bool(self.config.get("trial3d"))
+
     def stage(self, name: str):
         return next((s for s in self.stages if s.name == name), None)
 

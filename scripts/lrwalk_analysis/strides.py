@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 
 from .geometry import stick_points
+from .geometry3d import is_3d
 
 #: A swing shorter than this is a bounce, s (trial::GaitAccounting::kMinAirborne_s).
 MIN_AIRBORNE_S = 0.05
@@ -23,6 +24,10 @@ LEFT, RIGHT = 0, 1
 
 #: The seven angles of Figure 6, in its order.
 ROLE_ANGLES = ("phi_b", "phi_t_st", "phi_il", "phi_k_st", "phi_k_sw", "phi_a_st", "phi_a_sw")
+
+#: Figure 8's angles (the 3D walker): Figure 6's seven, then the hip adduction and the torso roll
+#: on the stance side (Section 4.2's sign flip, as the 3D controller senses them).
+ROLE_ANGLES_3D = ROLE_ANGLES + ("phi_add", "phi_roll")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -79,9 +84,13 @@ def strides(strikes: list[HeelStrike]) -> list[Stride]:
     return out
 
 
+def kinematics_heel_strikes(kin: pd.DataFrame) -> list[HeelStrike]:
+    """The heel strikes of a 2D or 3D trial's kinematics."""
+    return heel_strikes(kin["t"].to_numpy(), *foot_contacts(kin))
+
+
 def kinematics_strides(kin: pd.DataFrame) -> list[Stride]:
-    left, right = foot_contacts(kin)
-    return strides(heel_strikes(kin["t"].to_numpy(), left, right))
+    return strides(kinematics_heel_strikes(kin))
 
 
 def role_angles(kin: pd.DataFrame, stance) -> pd.DataFrame:
@@ -103,14 +112,51 @@ def role_angles(kin: pd.DataFrame, stance) -> pd.DataFrame:
                          "phi_a_st": ankle_st, "phi_a_sw": ankle_sw})
 
 
+def thigh_pitch(kin: pd.DataFrame, side: str) -> np.ndarray:
+    """A 3D trial's thigh pitch to gravity (side "l" or "r"), rad, from the body's pose
+    quaternion as lrwalk's readout takes it (model3d::euler_of: asin of the rotation's (2, 0)
+    element)."""
+    w, x, y, z = (kin[f"thigh_{side}_q{c}"].to_numpy() for c in "wxyz")
+    return np.arcsin(np.clip(2.0 * (x * z - w * y), -1.0, 1.0))
+
+
+def role_angles3d(kin: pd.DataFrame, stance) -> pd.DataFrame:
+    """Figure 8's angles of a 3D trial, rad, under the 3D controller's sensing
+    (trial3d::sense): phi_b = torso pitch, phi_t_st = the stance thigh's pitch (Eq. 1), phi_il =
+    swing minus stance thigh pitch (Eq. 2), the knees and ankle pitches by role, and the hip
+    adduction and torso roll times -1 when the left foot is the stance foot."""
+    st_right = np.asarray(stance) == RIGHT
+
+    def by_role(left, right):
+        return np.where(st_right, right, left), np.where(st_right, left, right)
+
+    thigh_st, thigh_sw = by_role(thigh_pitch(kin, "l"), thigh_pitch(kin, "r"))
+    knee_st, knee_sw = by_role(kin["knee_l"].to_numpy(), kin["knee_r"].to_numpy())
+    ankle_st, ankle_sw = by_role(kin["ankle_l"].to_numpy(), kin["ankle_r"].to_numpy())
+    side = np.where(st_right, 1.0, -1.0)
+    return pd.DataFrame({"phi_b": kin["torso_pitch"].to_numpy(), "phi_t_st": thigh_st,
+                         "phi_il": thigh_sw - thigh_st, "phi_k_st": knee_st, "phi_k_sw": knee_sw,
+                         "phi_a_st": ankle_st, "phi_a_sw": ankle_sw,
+                         "phi_add": side * kin["hip_add"].to_numpy(),
+                         "phi_roll": side * kin["torso_roll"].to_numpy()})
+
+
+def angle_names(kin: pd.DataFrame) -> tuple[str, ...]:
+    """The role angles :func:`stride_curves` gives for this trial: ROLE_ANGLES (2D) or
+    ROLE_ANGLES_3D."""
+    return ROLE_ANGLES_3D if is_3d(kin.columns) else ROLE_ANGLES
+
+
 def stride_curves(kin: pd.DataFrame, stride_list: list[Stride], points=100,
                   roles="stride") -> np.ndarray:
-    """Each stride's seven role angles (ROLE_ANGLES order, rad) resampled at ``points`` phases
-    (k + 0.5) / points of the stride: an array (strides, points, 7), every stride weighing the
-    same. ``roles="stride"``: the foot that struck at the stride's start is the stance foot for the
+    """Each stride's role angles (:func:`angle_names` order, rad: Figure 6's seven, Figure 8's
+    nine for a 3D trial) resampled at ``points`` phases (k + 0.5) / points of the stride: an array
+    (strides, points, angles), every stride weighing the same. ``roles="stride"``: the foot that struck at the stride's start is the stance foot for the
     whole stride; ``roles="controller"``: the controller's ``stance`` column, which hands the role
     over only when the trailing foot lifts off, a little after the stride began."""
-    out = np.empty((len(stride_list), points, len(ROLE_ANGLES)))
+    names = angle_names(kin)
+    angles = role_angles3d if is_3d(kin.columns) else role_angles
+    out = np.empty((len(stride_list), points, len(names)))
     if not stride_list:
         return out
     t = kin["t"].to_numpy()
@@ -119,10 +165,10 @@ def stride_curves(kin: pd.DataFrame, stride_list: list[Stride], points=100,
         rows = kin.iloc[s.start:s.end + 1]
         stance = (rows["stance"].to_numpy() if roles == "controller"
                   else np.full(len(rows), s.stance))
-        ang = role_angles(rows, stance).to_numpy()
+        ang = angles(rows, stance).to_numpy()
         tq = s.t0_s + frac * s.duration_s
         tt = t[s.start:s.end + 1]
-        for j in range(len(ROLE_ANGLES)):
+        for j in range(len(names)):
             out[k, :, j] = np.interp(tq, tt, ang[:, j])
     return out
 

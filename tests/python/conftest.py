@@ -13,6 +13,7 @@ ROOT = Path(__file__).resolve().parents[2]
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 RUN_LPD_ONLY = FIXTURES / "runs" / "lpd_only"
 RUNS_PRUNED = FIXTURES / "runs" / "pruned"
+RUN_3D = FIXTURES / "runs" / "flame3d"
 WALK = FIXTURES / "kinematics" / "walk.csv"
 
 

@@ -2,7 +2,7 @@
 
 import subprocess
 
-from conftest import ROOT, RUN_LPD_ONLY, RUNS_PRUNED, WALK
+from conftest import ROOT, RUN_3D, RUN_LPD_ONLY, RUNS_PRUNED, WALK
 from lrwalk_analysis import report
 
 
@@ -76,3 +76,29 @@ def test_figures_5_and_6_walk_the_fil_winner_as_in_the_paper():
     assert stage.name == "lpd"
     run, stage, why = report.choose_stage(find_runs([RUN_LPD_ONLY]), "rsil")
     assert run is None and "no run has a finished stage 'rsil'" in why
+
+
+def test_a_3d_run_gives_figures_7_and_8(lrwalk_binary, tmp_path):
+    """A 3D run: Figure 7 (fitness) and Figure 8 (kinematics density of the winner's strides on
+    fresh terrains, run by the report), and none of the 2D items."""
+    assert report.main([str(RUN_3D), "--out", str(tmp_path), "--strides-trials", "3", "--stage", "sil",
+                        "--lrwalk", str(lrwalk_binary)]) == 0
+    s = sections((tmp_path / "report.md").read_text())
+    fig8 = "Figure 8: 3D kinematics density over strides"
+    assert set(s) == {"Figure 7: fitness over generations", fig8}
+    for fig in ("figure7_fitness", "figure8_density"):
+        assert (tmp_path / f"{fig}.png").stat().st_size > 10_000 and (tmp_path / f"{fig}.svg").is_file()
+    assert "winner of stage `sil` of run `flame3d`" in s[fig8] and "3 trial(s)" in s[fig8]
+    assert "torque_budget: 1000" in (tmp_path / "trial_config_sil.yaml").read_text()
+    assert not (tmp_path / "kinematics3d").exists()
+
+
+def test_figure8_walks_a_3d_runs_last_stage_on_its_tournament_terrain(tmp_path):
+    from lrwalk_analysis.kinematics import trial3d_config_for
+    from lrwalk_analysis.rundir import find_runs
+    run, stage, note = report.choose_stage3d(find_runs([RUN_3D]), None)
+    assert (run.label, stage.name, note) == ("flame3d", "rough", "")
+    assert trial3d_config_for(run, stage)["terrain"] == {"preset": "tournament_3d"}
+    assert report.main([str(RUN_3D), "--out", str(tmp_path), "--lrwalk", str(tmp_path / "none")]) == 0
+    s = sections((tmp_path / "report.md").read_text())
+    assert "Left out: the lrwalk binary" in s["Figure 8: 3D kinematics density over strides"]

@@ -70,6 +70,26 @@ def test_role_angles_follow_the_stance_leg():
     assert a["phi_a_st"][0] == pytest.approx(r.q_ankle_l) and a["phi_a_sw"][0] == pytest.approx(r.q_ankle_r)
 
 
+def test_3d_role_angles_are_the_sensed_thigh_pitches_and_stance_signed_lateral_angles():
+    """Figure 8's angles of a 3D trial: the thigh pitches come from the thighs' pose quaternions
+    (a synthetic Flame gait built with thigh = torso pitch + hip), the hip adduction and the
+    torso roll change sign with the stance foot (-1 on the left, as trial3d::side_sign)."""
+    from test_viewer3d import synthetic_flame
+    kin = synthetic_flame()
+    kin["hip_add"], kin["torso_roll"] = 0.1, 0.05
+    row = kin.iloc[[30, 30]].reset_index(drop=True)
+    a = S.role_angles3d(row, [S.LEFT, S.RIGHT])
+    r = row.iloc[0]
+    assert a["phi_b"][0] == pytest.approx(r.torso_pitch)
+    assert a["phi_t_st"][0] == pytest.approx(r.torso_pitch + r.hip_l, abs=1e-12)
+    assert a["phi_t_st"][1] == pytest.approx(r.torso_pitch + r.hip_r, abs=1e-12)
+    assert a["phi_il"][0] == pytest.approx(r.hip_r - r.hip_l, abs=1e-12)
+    assert a["phi_k_st"][1] == pytest.approx(r.knee_r) and a["phi_a_sw"][1] == pytest.approx(r.ankle_l)
+    assert list(a["phi_add"]) == [-0.1, 0.1] and list(a["phi_roll"]) == [-0.05, 0.05]
+    curves = S.stride_curves(kin, S.kinematics_strides(kin))
+    assert S.angle_names(kin) == S.ROLE_ANGLES_3D and curves.shape[-1] == 9 and len(curves) > 0
+
+
 def test_real_trial_has_the_heel_strikes_lrwalk_counted():
     kin = load_kinematics(WALK)
     lrwalk = pd.read_csv(WALK.with_name("walk.trials.csv")).iloc[0]
