@@ -162,6 +162,19 @@ TEST(StepBatch, EveryLaneGetsTheScalarBitsOnEveryTarget) {
   }
 }
 
+// More walkers than the contiguous form hands to the pointer form at once (blocks of 64), with a
+// last block no multiple of any lane width: every walker still gets step()'s bits.
+TEST(StepBatch, ContiguousWalkersAcrossBlocksGetTheScalarBits) {
+  for (const core::SimdTarget& t : core::supported_simd_targets()) {
+    SCOPED_TRACE(core::describe(t));
+    Coverage cov;
+    run_scenario(t, IntegratorConfig{}, true, 2 * 64 + 3, 300, cov);
+    if (HasFatalFailure()) return;
+    EXPECT_GT(cov.touching, 10000);
+    EXPECT_GT(cov.flight, 100);
+  }
+}
+
 TEST(StepBatch, ExplicitEulerWithoutLimitsOrImplicitDamping) {
   for (const core::SimdTarget& t : core::supported_simd_targets()) {
     SCOPED_TRACE(core::describe(t));

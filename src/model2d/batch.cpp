@@ -93,7 +93,7 @@ void scatter_eval(const EvalLanes& ev, const std::size_t* of, DynamicsEval* out)
 }  // namespace
 
 void step_batch_target(const Model2d& model, const terrain::Profile* const* grounds,
-                       State2d* states, State2d* const* state_of, const Joint6* torques,
+                       State2d* const* state_of, const Joint6* torques,
                        std::size_t n, const IntegratorConfig& config, bool joint_limits,
                        StepStatus* status, DynamicsEval* evals, ContactFlags* touching,
                        AnklesX* ankle_x) {
@@ -106,7 +106,7 @@ void step_batch_target(const Model2d& model, const terrain::Profile* const* grou
     const terrain::Profile* lane_ground[kLanes];
     for (std::size_t i = 0; i < kLanes; ++i) {
       of[i] = base + (i < used ? i : used - 1);
-      s[i] = states != nullptr ? states + of[i] : state_of[of[i]];
+      s[i] = state_of[of[i]];
       lane_ground[i] = grounds[of[i]];
     }
     const LaneGrounds ground = lane_grounds(lane_ground);
@@ -155,6 +155,7 @@ void step_batch_target(const Model2d& model, const terrain::Profile* const* grou
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -166,26 +167,63 @@ HWY_EXPORT(step_batch_target);
 
 namespace {
 
-// both step_batch: walker i is states[i] (states not null) or *state_of[i]
-void step_batch_of(const core::SimdTarget& target, const Model2d& model,
-                   std::span<const terrain::Profile* const> grounds, std::size_t n,
-                   State2d* states, State2d* const* state_of, std::span<const Joint6> torques,
-                   const IntegratorConfig& config, bool joint_limits,
-                   std::span<StepStatus> status, std::span<DynamicsEval> evals,
-                   std::span<ContactFlags> touching, std::span<AnklesX> ankle_x) {
-  if (grounds.size() != n || torques.size() != n || status.size() != n ||
-      (!evals.empty() && evals.size() != n) || (!touching.empty() && touching.size() != n) ||
-      (!ankle_x.empty() && ankle_x.size() != n))
+// the spans' sizes against the states' count n, and every walker's ground (before any walker
+// is stepped: a bad call changes nothing)
+void check_spans(std::size_t n, std::span<const terrain::Profile* const> grounds,
+                 std::size_t torques, std::size_t status, std::size_t evals, std::size_t touching,
+                 std::size_t ankle_x) {
+  if (grounds.size() != n || torques != n || status != n || (evals != 0 && evals != n) ||
+      (touching != 0 && touching != n) || (ankle_x != 0 && ankle_x != n))
     throw std::invalid_argument("step_batch: spans of different sizes");
   for (const terrain::Profile* g : grounds)
     if (g == nullptr) throw std::invalid_argument("step_batch: a walker without ground");
-  if (state_of != nullptr)
-    for (std::size_t i = 0; i < n; ++i)
-      if (state_of[i] == nullptr) throw std::invalid_argument("step_batch: a walker without state");
+}
+
+// x[base, base + count) (x empty: not wanted, stays empty)
+template <class T>
+std::span<T> block_of(std::span<T> x, std::size_t base, std::size_t count) {
+  return x.empty() ? x : x.subspan(base, count);
+}
+
+}  // namespace
+
+void step_batch(const core::SimdTarget& target, const Model2d& model,
+                std::span<const terrain::Profile* const> grounds, std::span<State2d> states,
+                std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
+                std::span<StepStatus> status, std::span<DynamicsEval> evals,
+                std::span<ContactFlags> touching, std::span<AnklesX> ankle_x) {
+  check_spans(states.size(), grounds, torques.size(), status.size(), evals.size(),
+              touching.size(), ankle_x.size());
+  // the pointer form on blocks of kBlock walkers, each handed over by its address: one code
+  // path. kBlock is a multiple of every lane count, so the lanes are filled as one call over all
+  // walkers would fill them (and each walker's bits do not depend on its lane anyway).
+  constexpr std::size_t kBlock = 64;
+  State2d* of[kBlock];
+  for (std::size_t base = 0; base < states.size(); base += kBlock) {
+    const std::size_t count = std::min(kBlock, states.size() - base);
+    for (std::size_t i = 0; i < count; ++i) of[i] = &states[base + i];
+    step_batch(target, model, grounds.subspan(base, count), std::span<State2d* const>(of, count),
+               torques.subspan(base, count), config, joint_limits, status.subspan(base, count),
+               block_of(evals, base, count), block_of(touching, base, count),
+               block_of(ankle_x, base, count));
+  }
+}
+
+void step_batch(const core::SimdTarget& target, const Model2d& model,
+                std::span<const terrain::Profile* const> grounds,
+                std::span<State2d* const> states, std::span<const Joint6> torques,
+                const IntegratorConfig& config, bool joint_limits, std::span<StepStatus> status,
+                std::span<DynamicsEval> evals, std::span<ContactFlags> touching,
+                std::span<AnklesX> ankle_x) {
+  const std::size_t n = states.size();
+  check_spans(n, grounds, torques.size(), status.size(), evals.size(), touching.size(),
+              ankle_x.size());
+  for (State2d* s : states)
+    if (s == nullptr) throw std::invalid_argument("step_batch: a walker without state");
   if (n == 0) return;
   if (config.method == IntegratorMethod::rk4) {
     for (std::size_t i = 0; i < n; ++i) {
-      State2d& s = states != nullptr ? states[i] : *state_of[i];
+      State2d& s = *states[i];
       DynamicsEval ev;
       status[i] = step(model, grounds[i], s, torques[i], config, joint_limits, &ev);
       if (!evals.empty()) evals[i] = ev;
@@ -197,30 +235,9 @@ void step_batch_of(const core::SimdTarget& target, const Model2d& model,
   }
   const auto fn = core::target_entry(HWY_DISPATCH_TABLE(step_batch_target), target.hwy_target);
   if (fn == nullptr) throw std::invalid_argument("step_batch: target " + target.name + " not compiled");
-  fn(model, grounds.data(), states, state_of, torques.data(), n, config, joint_limits,
-     status.data(), evals.empty() ? nullptr : evals.data(),
-     touching.empty() ? nullptr : touching.data(), ankle_x.empty() ? nullptr : ankle_x.data());
-}
-
-}  // namespace
-
-void step_batch(const core::SimdTarget& target, const Model2d& model,
-                std::span<const terrain::Profile* const> grounds, std::span<State2d> states,
-                std::span<const Joint6> torques, const IntegratorConfig& config, bool joint_limits,
-                std::span<StepStatus> status, std::span<DynamicsEval> evals,
-                std::span<ContactFlags> touching, std::span<AnklesX> ankle_x) {
-  step_batch_of(target, model, grounds, states.size(), states.data(), nullptr, torques, config,
-                joint_limits, status, evals, touching, ankle_x);
-}
-
-void step_batch(const core::SimdTarget& target, const Model2d& model,
-                std::span<const terrain::Profile* const> grounds,
-                std::span<State2d* const> states, std::span<const Joint6> torques,
-                const IntegratorConfig& config, bool joint_limits, std::span<StepStatus> status,
-                std::span<DynamicsEval> evals, std::span<ContactFlags> touching,
-                std::span<AnklesX> ankle_x) {
-  step_batch_of(target, model, grounds, states.size(), nullptr, states.data(), torques, config,
-                joint_limits, status, evals, touching, ankle_x);
+  fn(model, grounds.data(), states.data(), torques.data(), n, config, joint_limits, status.data(),
+     evals.empty() ? nullptr : evals.data(), touching.empty() ? nullptr : touching.data(),
+     ankle_x.empty() ? nullptr : ankle_x.data());
 }
 
 }  // namespace lrwalk::model2d

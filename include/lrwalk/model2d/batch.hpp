@@ -31,7 +31,8 @@ void step_batch(const core::SimdTarget& target, const Model2d& model,
                 std::span<ContactFlags> touching = {}, std::span<AnklesX> ankle_x = {});
 /// step_batch with walker i's state at states[i] (not null; stepped in place): for a driver
 /// whose walkers keep their states in their own objects (trial/batch_trial.cpp's steppers), so
-/// that no state is copied to and from a contiguous array around the step.
+/// that no state is copied to and from a contiguous array around the step. The contiguous form
+/// above is this one on blocks of its states' addresses (one code path).
 void step_batch(const core::SimdTarget& target, const Model2d& model,
                 std::span<const terrain::Profile* const> grounds,
                 std::span<State2d* const> states, std::span<const Joint6> torques,
