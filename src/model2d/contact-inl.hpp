@@ -42,11 +42,26 @@ struct ContactOf {
   MaskOf<T> touching, sliding, normal_damping, tangential_damping;
 };
 
+/// r: a point at (px, py) moving at (vx, vy) off the ground (field by field: an assignment of
+/// a whole ContactOf<Lanes> is a 512-byte memory copy on avx2)
+template <class T>
+void set_no_contact(ContactOf<T>& r, T px, T py, T vx, T vy) {
+  const MaskOf<T> no = T(0.0) != T(0.0);
+  r.px = px;
+  r.py = py;
+  r.vx = vx;
+  r.vy = vy;
+  r.fx = r.fy = r.normal_force_N = r.tangential_force_N = T(0.0);
+  r.nx = T(0.0);
+  r.ny = r.tx = T(1.0);
+  r.ty = T(0.0);
+  r.touching = r.sliding = r.normal_damping = r.tangential_damping = no;
+}
 template <class T>
 ContactOf<T> no_contact(T px, T py, T vx, T vy) {
-  const MaskOf<T> no = T(0.0) != T(0.0);
-  return {px, py, vx, vy, T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(1.0), T(1.0), T(0.0),
-          no, no, no, no};
+  ContactOf<T> r;
+  set_no_contact(r, px, py, vx, vy);
+  return r;
 }
 
 inline void assign(ContactPointResult& out, const ContactOf<double>& c) {
@@ -146,12 +161,15 @@ inline Lanes ground_height(const LaneGrounds& g, Lanes x, LaneMask needed) {
 inline Lanes ground_max_height(const LaneGrounds& g) { return g.max_height_m; }
 
 /// Force on a point at (px, py) moving at (vx, vy), in the lanes where `active` holds (elsewhere:
-/// no contact, and with commit the point is marked off the ground). With commit the point's
-/// persistent state is updated (touch-down anchor, lift-off, anchor dragged while sliding).
+/// no contact, and with commit the point is marked off the ground), into r. With commit the
+/// point's persistent state is updated (touch-down anchor, lift-off, anchor dragged while
+/// sliding). (Into r, not returned: the batched dynamics compute it in their output's own slot;
+/// the copy of a returned ContactOf<Lanes> into it was a 512-byte `rep movsq` on avx2.)
 template <class T, class Ground>
-ContactOf<T> contact_force_t(const ContactParams& par, const Ground& ground, MaskOf<T> active,
-                             T px, T py, T vx, T vy, ContactStateOf<T>& state, bool commit) {
-  ContactOf<T> r = no_contact(px, py, vx, vy);
+void contact_force_into_t(const ContactParams& par, const Ground& ground, MaskOf<T> active, T px,
+                          T py, T vx, T vy, ContactStateOf<T>& state, bool commit,
+                          ContactOf<T>& r) {
+  set_no_contact(r, px, py, vx, vy);
   const MaskOf<T> never = r.touching;
   MaskOf<T> touching = never;
   if (any_lane(active)) {
@@ -202,6 +220,13 @@ ContactOf<T> contact_force_t(const ContactParams& par, const Ground& ground, Mas
     }
   }
   if (commit) state.in_contact = touching;
+}
+/// contact_force_into_t's r, returned.
+template <class T, class Ground>
+ContactOf<T> contact_force_t(const ContactParams& par, const Ground& ground, MaskOf<T> active,
+                             T px, T py, T vx, T vy, ContactStateOf<T>& state, bool commit) {
+  ContactOf<T> r;
+  contact_force_into_t(par, ground, active, px, py, vx, vy, state, commit, r);
   return r;
 }
 

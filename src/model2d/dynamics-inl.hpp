@@ -10,6 +10,8 @@
 #define LRWALK_MODEL2D_DYNAMICS_INL_H_
 #endif
 
+#include <type_traits>
+
 #include "lrwalk/core/hwy_lanes-inl.hpp"
 #include "lrwalk/core/sincos-inl.hpp"
 #include "lrwalk/model2d/dynamics.hpp"
@@ -97,9 +99,10 @@ struct LegBlocks {
   T Q[3];
 };
 
+// (into b rather than returned: on avx2 the copy of a returned LegBlocks<Lanes> into the legs'
+// array was a `rep movsq` of 480 bytes, 10 % of the batched step's samples)
 template <class T>
-LegBlocks<T> leg_mass_blocks(const Model2d& m, const LegGeometry<T>& g) {
-  LegBlocks<T> b;
+void leg_mass_blocks(const Model2d& m, const LegGeometry<T>& g, LegBlocks<T>& b) {
   b.d00 = m.thigh_inertia_hip_kgm2;
   b.d11 = m.shank_inertia_knee_kgm2;
   b.d22 = m.foot_inertia_ankle_kgm2;
@@ -113,7 +116,6 @@ LegBlocks<T> leg_mass_blocks(const Model2d& m, const LegGeometry<T>& g) {
   b.cy[1] = g.lever_shank.x;
   b.cy[2] = g.lever_foot.x;
   b.Q[0] = b.Q[1] = b.Q[2] = 0.0;
-  return b;
 }
 
 // The hip (x, y) block A (symmetric, lower triangle) and its right-hand side.
@@ -324,7 +326,8 @@ void evaluate_dynamics_t(const Model2d& m, const Ground* ground, const Coords& q
     const int l = 1 + 3 * side;  // thigh in angle[]
     const T wt = rate[l], ws = rate[l + 1], wf = rate[l + 2];
     const LegGeometry<T> lg = leg_geometry(m, angle[l], angle[l + 1], angle[l + 2]);
-    LegBlocks<T>& leg = legs[side] = leg_mass_blocks(m, lg);
+    LegBlocks<T>& leg = legs[side];
+    leg_mass_blocks(m, lg, leg);
     // gravity -g S_x, convective terms (docs/MODEL2D.md) and joint torques
     const T wt2 = wt * wt, ws2 = ws * ws, wf2 = wf * wf;
     const T th = tau[3 * side], tk = tau[3 * side + 1], ta = tau[3 * side + 2];
@@ -351,14 +354,22 @@ void evaluate_dynamics_t(const Model2d& m, const Ground* ground, const Coords& q
         const P2<T> r = lg.to_point(k == 0 ? m.heel_local_m : m.toe_local_m);
         const P2<T> pos = ankle + r, vel = ankle_v + wf * perp(r);
         ContactStateOf<T> state{contact_state[cp].in_contact, contact_state[cp].anchor_x_m};
-        const ContactOf<T> c = contact_force_t(m.params.contact, *ground, !(pos.y >= max_height),
-                                               pos.x, pos.y, vel.x, vel.y, state, commit);
+        const auto contact = [&](ContactOf<T>& c) {
+          contact_force_into_t(m.params.contact, *ground, !(pos.y >= max_height), pos.x, pos.y,
+                               vel.x, vel.y, state, commit, c);
+          load.add(r, c, damping);
+        };
+        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(out.contacts[cp])>, ContactOf<T>>) {
+          contact(out.contacts[cp]);  // lanes: in the output's own slot, not copied into it
+        } else {
+          ContactOf<T> c;
+          contact(c);
+          assign(out.contacts[cp], c);
+        }
         if (commit) {
           contact_state[cp].in_contact = state.in_contact;
           contact_state[cp].anchor_x_m = state.anchor_x_m;
         }
-        assign(out.contacts[cp], c);
-        load.add(r, c, damping);
       }
       load.apply(lg, hip, leg);
     }

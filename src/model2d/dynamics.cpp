@@ -38,7 +38,8 @@ Mat9 mass_matrix_absolute(const Model2d& m, const Vec9& p) {
   M(2, 1) = M(1, 2) = lever_torso.x;
   for (int side = 0; side < 2; ++side) {
     const int j = 3 + 3 * side;
-    const LegBlocks<double> b = leg_mass_blocks(m, leg_geometry(m, p[j], p[j + 1], p[j + 2]));
+    LegBlocks<double> b;
+    leg_mass_blocks(m, leg_geometry(m, p[j], p[j + 1], p[j + 2]), b);
     Mat3 D;
     D << b.d00, b.d10, b.d20,  //
         b.d10, b.d11, b.d21,   //
