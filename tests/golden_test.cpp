@@ -105,10 +105,11 @@ TEST(Golden, ShippedPaper2dFilWalkers) {
 }
 
 // lrwalk eval configs/genotypes/flame_lpd.yaml -c configs/trial/paper3d.yaml -n 3 --seed 5
-//   --set time_cap=8 [overrides]
+//   --set time_cap=8 --set terrain.length=60 [overrides] (the presets' 60 m terrains, on which
+//   these values were recorded before the trial config asked for 150 m)
 void expect_flame_bootstrap(const std::vector<std::string>& overrides, const Golden (&golden)[3]) {
   const auto g = walker::load_genotype(kRoot + "/configs/genotypes/flame_lpd.yaml");
-  std::vector<std::string> sets{"time_cap=8"};
+  std::vector<std::string> sets{"time_cap=8", "terrain.length=60"};
   sets.insert(sets.end(), overrides.begin(), overrides.end());
   auto cfg = trial3d::load_trial3d_config(kRoot + "/configs/trial/paper3d.yaml", sets);
   const auto runner = trial3d::make_trial3d_runner(cfg);

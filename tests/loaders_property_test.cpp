@@ -65,6 +65,7 @@ std::vector<Subject> subjects() {
   return {
       {"configs/quickstart.yaml", experiment},
       {"configs/paper2d/pipeline.yaml", experiment},
+      {"configs/paper2d/pipeline_both.yaml", experiment},
       {"configs/paper2d/rsil.yaml", experiment},
       {"configs/paper3d/quick.yaml", experiment},
       {"configs/paper3d/medium.yaml", experiment},

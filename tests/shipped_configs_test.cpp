@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/core/config.hpp"
 #include "lrwalk/evolve/experiment.hpp"
 #include "lrwalk/trial/trial.hpp"
 #include "lrwalk/walker/walker.hpp"
@@ -48,6 +49,21 @@ TEST(ShippedConfigs, Paper2dPipelineHasThePapersStages) {
     EXPECT_EQ(s.tournament.terrains, 20);
     EXPECT_EQ(s.tournament.final_terrains, 1000);
   }
+}
+
+// The documented deviation (docs/REPRODUCTION.md E9): the paper's pipeline, with a work budget
+// beside the torque budget from the FIL stage on, and nothing else changed.
+TEST(ShippedConfigs, Paper2dPipelineBothIsThePipelineWithAWorkBudgetFromFil) {
+  const auto paper = load_experiment_config(kConfigs + "paper2d/pipeline.yaml");
+  const auto both = load_experiment_config(kConfigs + "paper2d/pipeline_both.yaml");
+  ASSERT_EQ(both.stages.size(), paper.stages.size());
+  EXPECT_FALSE(both.stages[0].work_budget_J.has_value());  // LPD as the paper's
+  auto rest = both;
+  for (std::size_t i = 1; i < both.stages.size(); ++i) {
+    EXPECT_EQ(both.stages[i].work_budget_J, 2000.0) << both.stages[i].name;
+    rest.stages[i].work_budget_J = paper.stages[i].work_budget_J;
+  }
+  EXPECT_EQ(write_config(rest), write_config(paper));
 }
 
 TEST(ShippedConfigs, RsilRunsOnThePapersReducedMask) {
@@ -97,6 +113,9 @@ TEST(ShippedConfigs, Paper3dTrialConfigLoads) {
   const auto c = lrwalk::trial3d::load_trial3d_config(kConfigs + "trial/paper3d.yaml");
   EXPECT_EQ(c.torque_budget_Nms, 1000);
   EXPECT_EQ(c.terrain.preset, "slightly_rough");
+  // longer than our walkers go on C_tau (~63 m), so a trial ends on its budget, not at the end
+  EXPECT_EQ(c.terrain.length_m, 150.0);
+  EXPECT_EQ(load_experiment_config(kConfigs + "paper3d/pipeline.yaml").trial3d->terrain.length_m, 150.0);
 }
 
 }  // namespace

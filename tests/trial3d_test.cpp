@@ -260,6 +260,35 @@ TEST(Trial3dRun, FlightGraceOnlyEverLengthensATrial) {
   EXPECT_GT(lengthened, 0);
 }
 
+// A walker that reaches the end of its heightfield has not fallen: the trial ends there
+// (terrain_end) with the distance so far; on a longer terrain (another one: the grid's size is
+// part of the random walk) the same walker goes further.
+TEST(Trial3dRun, TheEndOfTheTerrainEndsATrialWithoutAFall) {
+  const std::string src = LRWALK_SOURCE_DIR;
+  const control::Genotype g = walker::load_genotype(src + "/docs/results/paper3d/medium_best_sil.yaml");
+  const control::LinearReactiveController c(g);
+  Trial3dConfig short_field;
+  short_field.terrain.length_m = 10.0;  // m; the flat start is 2 m
+  Trial3dConfig long_field = short_field;
+  long_field.terrain.length_m = 30.0;
+  int ended = 0, further = 0;
+  for (std::uint64_t i = 0; i < 4; ++i) {
+    trial::EvalTask t{&g, {1, i, 0, 0}, 1000.0, 0, 1.0, 2};
+    const auto a = run_trial3d(c, task_heightfield(short_field, "slightly_rough", t), short_field);
+    const auto b = run_trial3d(c, task_heightfield(long_field, "slightly_rough", t), long_field);
+    if (a.reason != trial::EndReason::terrain_end) continue;
+    ++ended;
+    EXPECT_FALSE(a.fell) << i;
+    EXPECT_EQ(a.fall_cause, trial::FallCause::none) << i;
+    // the hip (fitness is its x travel from about 0) stopped within a step of the margin
+    EXPECT_GE(a.fitness_m, 10.0 - kTerrainEndMargin_m - 0.1) << i;
+    EXPECT_LT(a.fitness_m, 10.0 - kTerrainEndMargin_m + 0.01) << i;
+    further += b.fitness_m > a.fitness_m;
+  }
+  EXPECT_GT(ended, 0);
+  EXPECT_GT(further, 0);
+}
+
 TEST(Trial3dRun, RoughnessZeroIsFlatGround) {
   const Trial3dConfig cfg;
   trial::EvalTask t;

@@ -6,7 +6,9 @@ seed: 1
 runs: 1
 threads: 0
 trial3d:
-  terrain: {preset: slightly_rough}
+  # 150 m of terrain (the presets have 60): our walkers reach 60 m before spending C_tau = 1000
+  # N m s, and a trial that reaches the end ends there (terrain_end, docs/MODEL3D.md)
+  terrain: {preset: slightly_rough, length: 150}
   time_cap: 30
 stages:
   - name: sil

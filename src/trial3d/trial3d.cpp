@@ -115,6 +115,7 @@ TrialOutcome run_trial3d(const control::LinearReactiveController& controller,
   model3d::FlameWorld world(cfg.model, ground, cfg.start.pose);
   const Readout& r = world.readout();
   const double x0 = r.hip_position.x();
+  const double x_terrain_end = ground.x_max_m() - kTerrainEndMargin_m;
 
   trial::TrialAccounting acc;
   trial::GaitAccounting gait;
@@ -201,8 +202,9 @@ TrialOutcome run_trial3d(const control::LinearReactiveController& controller,
       reason = EndReason::body_contact;
       break;
     }
-    // normal ends: budget spent, time cap, no progress
+    // normal ends: budget spent, time cap, no progress, the end of the terrain
     reason = normal_end(acc, cfg.torque_budget_Nms, k, max_steps, stall, end_x);
+    if (reason == EndReason::none && end_x >= x_terrain_end) reason = EndReason::terrain_end;
     if (reason != EndReason::none) break;
   }
 

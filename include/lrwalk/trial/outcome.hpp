@@ -20,6 +20,7 @@ enum class EndReason {
   time_cap,      ///< time_cap reached with budget left
   stalled,       ///< no progress over stall.window
   torso_roll,    ///< 3D: |torso roll| beyond fall.max_torso_roll (toppling sideways)
+  terrain_end,   ///< 3D: the hip came within kTerrainEndMargin_m of the heightfield's last column
 };
 constexpr auto enum_names(EndReason) {
   return std::array{std::pair{EndReason::none, "none"},
@@ -31,9 +32,10 @@ constexpr auto enum_names(EndReason) {
                     std::pair{EndReason::budget, "budget"},
                     std::pair{EndReason::time_cap, "time_cap"},
                     std::pair{EndReason::stalled, "stalled"},
-                    std::pair{EndReason::torso_roll, "torso_roll"}};
+                    std::pair{EndReason::torso_roll, "torso_roll"},
+                    std::pair{EndReason::terrain_end, "terrain_end"}};
 }
-inline constexpr int kNumEndReasons = 10;
+inline constexpr int kNumEndReasons = 11;
 /// True for the reasons that are falls.
 constexpr bool is_fall(EndReason r) {
   return r == EndReason::flight || r == EndReason::hip_low || r == EndReason::torso_angle ||

@@ -156,6 +156,11 @@ class Kinematics3dCsvWriter : public Kinematics3dSink {
 
 // ---- the trial ----------------------------------------------------------------------------------
 
+/// A trial ends (normally, EndReason::terrain_end: not a fall) when the hip comes this close to
+/// the heightfield's last column, m: the feet, up to a step ahead of the hip, stay on the grid.
+/// Beyond the grid there is no ground, and walking off it would count as a flight.
+inline constexpr double kTerrainEndMargin_m = 1.0;
+
 /// Runs one trial on the ground from config.start. The controller must have the 3D layout
 /// (std::invalid_argument otherwise). Deterministic: the same arguments give the same bits, on
 /// any thread (each call builds its own ODE world).
