@@ -44,7 +44,7 @@ __all__ = [
 
 #: The names of ``end_reason`` values, in the C++ enum's order (trial::EndReason).
 END_REASONS: tuple[str, ...] = tuple(_core.end_reason_names())
-#: The end reasons that are falls (the others are normal ends: budget, time_cap, stalled).
+#: The end reasons that are falls (the others are normal ends: budget, time_cap, stalled, terrain_end).
 FALL_REASONS: frozenset[str] = frozenset(
     {"flight", "hip_low", "torso_angle", "body_contact", "diverged", "torso_roll"}
 )
