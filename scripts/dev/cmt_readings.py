@@ -29,12 +29,18 @@ JOINTS = ("hip_l", "knee_l", "ankle_l", "hip_r", "knee_r", "ankle_r")
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def readings(kin: pd.DataFrame, weight_N: float, distance_m: float) -> dict:
-    dt = np.diff(kin["t"].to_numpy())
-    p = np.array([kin[f"tau_{j}"].to_numpy()[:-1] * np.diff(kin[f"q_{j}"].to_numpy()) / dt for j in JOINTS])
-    wd = weight_N * distance_m
+def readings_of_power(p: np.ndarray, dt, weight_distance_J: float) -> dict:
+    """The four readings of joint powers p (joints x samples, W) over samples dt (s) apart."""
+    wd = weight_distance_J
     return {"ours": (np.maximum(p, 0) * dt).sum() / wd, "netpower": (np.maximum(p.sum(0), 0) * dt).sum() / wd,
             "jointnet": np.maximum((p * dt).sum(1), 0).sum() / wd, "net": (p.sum(0) * dt).sum() / wd}
+
+
+def readings(kin: pd.DataFrame, weight_N: float, distance_m: float) -> dict:
+    """The four readings of a whole trial, with each step's mean joint rate (as lrwalk counts)."""
+    dt = np.diff(kin["t"].to_numpy())
+    p = np.array([kin[f"tau_{j}"].to_numpy()[:-1] * np.diff(kin[f"q_{j}"].to_numpy()) / dt for j in JOINTS])
+    return readings_of_power(p, dt, weight_N * distance_m)
 
 
 def main():

@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from cmt_readings import readings_of_power  # beside this script
 
 GRAVITY_MPS2 = 9.81
 JOINTS = ("hip", "knee", "ankle")
@@ -135,12 +136,10 @@ def audit(path: str, a) -> None:
                 lim += float(limit[(j, s)][mine].sum() * dt)
             phase = f"   (single {single:6.0f} J, double {dbl:6.0f} J)" if a.by_phase else ""
             print(f"  {j:5s} {role:6s}  actuator +{pos:7.0f} J {neg:7.0f} J   limits {lim:7.0f} J{phase}")
-    joint_net = [float(p[sel].sum() * dt) for p in power.values()]
-    print(f"  C_mt {positive[sel].sum() * dt / weight_dist:.3f} (per-joint positive work); other "
-          f"readings (docs/REPRODUCTION.md): net positive power "
-          f"{np.maximum(net_power[sel], 0).sum() * dt / weight_dist:.3f}, each joint's net work if "
-          f"positive {sum(max(w, 0.0) for w in joint_net) / weight_dist:.3f}, net work "
-          f"{net_power[sel].sum() * dt / weight_dist:.3f}; "
+    r = readings_of_power(np.array([p[sel] for p in power.values()]), dt, weight_dist)
+    print(f"  C_mt {r['ours']:.3f} (per-joint positive work); other readings (docs/REPRODUCTION.md): "
+          f"net positive power {r['netpower']:.3f}, each joint's net work if positive "
+          f"{r['jointnet']:.3f}, net work {r['net']:.3f}; "
           f"double stance {100 * double[sel].mean():.1f} % of the time")
     for s in "lr":
         over = np.degrees(d[f"q_knee_{s}"][sel])

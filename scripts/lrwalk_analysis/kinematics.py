@@ -168,10 +168,10 @@ def load_terrain(path):
     return ter
 
 
-def trial_config_for(run: Run, stage: Stage) -> dict:
-    """The trial config a stage's trials ran with: the run's resolved ``trial:`` section with the
-    stage's torque budget (each stage sets its own C_tau, Section 2.7.2)."""
-    trial = dict(run.config.get("trial") or {})
+def trial_config_for(run: Run, stage: Stage, section="trial") -> dict:
+    """The trial config a stage's trials ran with: the run's resolved ``trial:`` section (or
+    ``section``) with the stage's torque budget (each stage sets its own C_tau, Section 2.7.2)."""
+    trial = dict(run.config.get(section) or {})
     if stage.torque_budget_Nms is not None:
         trial["torque_budget"] = stage.torque_budget_Nms
     return trial
@@ -181,9 +181,7 @@ def trial3d_config_for(run: Run, stage: Stage) -> dict:
     """The trial config a 3D stage's winner is judged with: the run's resolved ``trial3d:``
     section with the stage's torque budget, on the stage's tournament terrain (the paper's 2 %
     terrain for the curriculum, Section 3.5.2), else the stage's terrain, else the run's."""
-    trial = dict(run.config.get("trial3d") or {})
-    if stage.torque_budget_Nms is not None:
-        trial["torque_budget"] = stage.torque_budget_Nms
+    trial = trial_config_for(run, stage, "trial3d")
     terrain = (stage.config.get("tournament") or {}).get("terrain") or stage.config.get("terrain")
     if terrain:
         trial["terrain"] = {"preset": terrain}

@@ -1,7 +1,7 @@
 """``scripts/report RUN_DIR [RUN_DIR ...] --out REPORT_DIR``: the paper's figures and tables from
 lrwalk run directories (2D runs: Figures 4-6, Tables 3-5; 3D runs: Figures 7-8), PNG + SVG,
-embedded in REPORT_DIR/report.md with the paper's values beside ours. An item whose inputs are missing is left out with a line
-saying why; the report itself never fails for that."""
+embedded in REPORT_DIR/report.md with the paper's values beside ours. An item whose inputs are
+missing is left out with a line saying why; the report itself never fails for that."""
 
 from __future__ import annotations
 
@@ -191,9 +191,7 @@ def main(argv=None) -> int:
     if runs3d or given3d:
         sections.append(figure8_section(runs3d, given3d, args, out))
     if not (runs2d or given2d):
-        write_markdown(out / "report.md", runs, sections, argv if argv is not None else sys.argv[1:])
-        print(f"scripts/report: wrote {out / 'report.md'}")
-        return 0
+        return _write_report(out, runs, sections, argv)
 
     # ---- the trials for Figures 5 and 6, read one at a time
     pool = TrialPool(args.roles)
@@ -210,10 +208,10 @@ def main(argv=None) -> int:
         if run is None:
             kin_why = why
         elif not binary.is_file():
-            kin_why = f"the lrwalk binary {binary} is not built (scripts/build.sh), or pass --kinematics"
+            kin_why = _not_built(binary)
         else:
             genotype = run.path / f"best_{stage.name}.yaml"
-            seeds = range(args.eval_seed, args.eval_seed + max(1, args.strides_trials))
+            seeds = _eval_seeds(args)
             cfg = write_trial_config(trial_config_for(run, stage), out / f"trial_config_{stage.name}.yaml")
             check = []
             for t in run_trials(binary, genotype, cfg, seeds, kdir, every=args.kinematics_every or 10):
@@ -230,8 +228,7 @@ def main(argv=None) -> int:
                     td.path = out / "gait_kinematics.csv"
                 if not args.keep_kinematics:
                     t.remove_files()
-            if not args.keep_kinematics and kdir.is_dir() and not any(kdir.iterdir()):
-                kdir.rmdir()
+            _drop_kinematics_dir(kdir, args)
             check_df = pd.DataFrame(check)
             check_df.to_csv(out / "stride_check.csv", index=False)
             walker = (f"the winner of stage `{stage.name}` of run `{run.label}` (`{genotype}`), "
@@ -323,9 +320,28 @@ def main(argv=None) -> int:
                                 "successful trials per winner), then mean ± sd over winners.\n\n"
                                 + tables.table5_markdown(t5)))
 
+    return _write_report(out, runs, sections, argv)
+
+
+def _write_report(out: Path, runs: list[Run], sections: list[Section], argv) -> int:
     write_markdown(out / "report.md", runs, sections, argv if argv is not None else sys.argv[1:])
     print(f"scripts/report: wrote {out / 'report.md'}")
     return 0
+
+
+def _not_built(binary: Path) -> str:
+    return f"the lrwalk binary {binary} is not built (scripts/build.sh), or pass --kinematics"
+
+
+def _eval_seeds(args) -> range:
+    """The terrain seeds of the report's own trials (--eval-seed, --strides-trials)."""
+    return range(args.eval_seed, args.eval_seed + max(1, args.strides_trials))
+
+
+def _drop_kinematics_dir(kdir: Path, args):
+    """Removes the trials' kinematics folder once emptied (unless --keep-kinematics)."""
+    if not args.keep_kinematics and kdir.is_dir() and not any(kdir.iterdir()):
+        kdir.rmdir()
 
 
 def choose_stage3d(runs3d: list[Run], wanted: str | None):
@@ -358,10 +374,9 @@ def figure8_section(runs3d: list[Run], given3d: list[Path], args, out: Path) -> 
         if run is None:
             return Section(title, f"*Left out: {why}.*")
         if not binary.is_file():
-            return Section(title, f"*Left out: the lrwalk binary {binary} is not built (scripts/build.sh), "
-                                  "or pass --kinematics.*")
+            return Section(title, f"*Left out: {_not_built(binary)}.*")
         genotype = run.path / f"best_{stage.name}.yaml"
-        seeds = range(args.eval_seed, args.eval_seed + max(1, args.strides_trials))
+        seeds = _eval_seeds(args)
         trial = trial3d_config_for(run, stage)
         cfg = write_trial_config(trial, out / f"trial_config_{stage.name}.yaml")
         kdir = out / "kinematics3d"
@@ -370,8 +385,7 @@ def figure8_section(runs3d: list[Run], given3d: list[Path], args, out: Path) -> 
                                f"terrain seed {t.seed}", t.command))
             if not args.keep_kinematics:
                 t.remove_files()
-        if not args.keep_kinematics and kdir.is_dir() and not any(kdir.iterdir()):
-            kdir.rmdir()
+        _drop_kinematics_dir(kdir, args)
         terrain = (trial.get("terrain") or {}).get("preset", "")
         walker = (f"the winner of stage `{stage.name}` of run `{run.label}` (`{genotype}`), {pool.n} "
                   f"trial(s) on fresh `{terrain}` terrains, seeds {seeds.start}–{seeds.stop - 1} "

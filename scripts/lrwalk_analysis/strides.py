@@ -141,21 +141,26 @@ def role_angles3d(kin: pd.DataFrame, stance) -> pd.DataFrame:
                          "phi_roll": side * kin["torso_roll"].to_numpy()})
 
 
+def _role_angles_of(kin: pd.DataFrame):
+    """(function, names) of this trial's role angles: the 2D or the 3D walker's."""
+    return (role_angles3d, ROLE_ANGLES_3D) if is_3d(kin.columns) else (role_angles, ROLE_ANGLES)
+
+
 def angle_names(kin: pd.DataFrame) -> tuple[str, ...]:
     """The role angles :func:`stride_curves` gives for this trial: ROLE_ANGLES (2D) or
     ROLE_ANGLES_3D."""
-    return ROLE_ANGLES_3D if is_3d(kin.columns) else ROLE_ANGLES
+    return _role_angles_of(kin)[1]
 
 
 def stride_curves(kin: pd.DataFrame, stride_list: list[Stride], points=100,
                   roles="stride") -> np.ndarray:
     """Each stride's role angles (:func:`angle_names` order, rad: Figure 6's seven, Figure 8's
     nine for a 3D trial) resampled at ``points`` phases (k + 0.5) / points of the stride: an array
-    (strides, points, angles), every stride weighing the same. ``roles="stride"``: the foot that struck at the stride's start is the stance foot for the
-    whole stride; ``roles="controller"``: the controller's ``stance`` column, which hands the role
-    over only when the trailing foot lifts off, a little after the stride began."""
-    names = angle_names(kin)
-    angles = role_angles3d if is_3d(kin.columns) else role_angles
+    (strides, points, angles), every stride weighing the same. ``roles="stride"``: the foot that
+    struck at the stride's start is the stance foot for the whole stride; ``roles="controller"``:
+    the controller's ``stance`` column, which hands the role over only when the trailing foot
+    lifts off, a little after the stride began."""
+    angles, names = _role_angles_of(kin)
     out = np.empty((len(stride_list), points, len(names)))
     if not stride_list:
         return out
