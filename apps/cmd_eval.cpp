@@ -91,6 +91,14 @@ void print_row(const char* name, const trial::MetricStats& m, const char* fmt_me
   std::printf("  %-24s %12s %12s %6d\n", name, mean, sd, m.n);
 }
 
+/// The lenient readings of C_mt under it (docs/REPRODUCTION.md "The definition of C_mt").
+void print_lenient_cmt(const trial::MetricStats& net_power, const trial::MetricStats& joint_net,
+                       const trial::MetricStats& net) {
+  print_row("  net positive power", net_power, "%.4f");
+  print_row("  joints' net work if +", joint_net, "%.4f");
+  print_row("  net work", net, "%.4f");
+}
+
 int run_eval(const EvalArgs& a) {
   if (parallel::mpi::rank() > 0)
     return parallel::mpi::serve(
@@ -193,6 +201,7 @@ int run_eval(const EvalArgs& a) {
   std::printf("\n  %-24s %12s %12s %6s\n", "all trials", "mean", "sd", "n");
   print_row("fitness (m)", s.fitness_m, "%.3f");
   print_row("C_mt (1)", s.cmt, "%.4f");
+  print_lenient_cmt(s.cmt_net_power, s.cmt_joint_net, s.cmt_net);
   print_row("speed (m/s)", s.mean_speed_mps, "%.3f");
   print_row("step length (m)", s.step_length_m, "%.3f");
   print_row("double stance (%)", s.double_stance_pct, "%.2f");
@@ -201,6 +210,7 @@ int run_eval(const EvalArgs& a) {
   print_row("sim time (s)", s.sim_time_s, "%.2f");
   std::printf("\n  %-24s %12s %12s %6s\n", "trials without a fall", "mean", "sd", "n");
   print_row("C_mt (1)", s.walking_cmt, "%.4f");
+  print_lenient_cmt(s.walking_cmt_net_power, s.walking_cmt_joint_net, s.walking_cmt_net);
   print_row("speed (m/s)", s.walking_speed_mps, "%.3f");
   print_row("step length (m)", s.walking_step_length_m, "%.3f");
   print_row("double stance (%)", s.walking_double_stance_pct, "%.2f");

@@ -191,6 +191,28 @@ TEST(TrialAccounting, NegativeWorkIsNotCounted) {
   EXPECT_DOUBLE_EQ(acc.positive_work_J, 0.0);
 }
 
+TEST(TrialAccounting, TheLenientReadingsLetJointsOffsetEachOtherAndThemselves) {
+  // three 1-s steps with joint powers (2, -1), (-1, 3), (-4, 0.5) W: positive work 2 + 3 + 0.5;
+  // net positive power max(0, 1) + max(0, 2) + max(0, -3.5); each joint's net work (-3, 2.5),
+  // counted if positive: 2.5; net work -0.5
+  TrialAccounting acc;
+  const double powers[3][2] = {{2.0, -1.0}, {-1.0, 3.0}, {-4.0, 0.5}};
+  for (const auto& p : powers) {
+    Joint6 tau = Joint6::Zero(), rate = Joint6::Zero();
+    tau[0] = p[0];
+    tau[1] = -2.0;
+    rate[0] = 1.0;
+    rate[1] = -p[1] / 2.0;
+    acc.add_step(tau, rate, 1.0);
+  }
+  EXPECT_DOUBLE_EQ(acc.positive_work_J, 5.5);
+  EXPECT_DOUBLE_EQ(acc.net_positive_power_J, 3.0);
+  EXPECT_DOUBLE_EQ(acc.joint_net_positive_work_J(), 2.5);
+  EXPECT_DOUBLE_EQ(acc.net_work_J, -0.5);
+  EXPECT_DOUBLE_EQ(acc.joint_net_work_J[0], -3.0);
+  EXPECT_DOUBLE_EQ(acc.joint_net_work_J[1], 2.5);
+}
+
 TEST(TrialAccounting, TheTrialsCostIsTheSumOverItsSteps) {
   // cross-check: the trial's C_tau equals the integral of the torques it reports to a sink, and
   // C_mt is the positive work over weight times distance
@@ -212,6 +234,11 @@ TEST(TrialAccounting, TheTrialsCostIsTheSumOverItsSteps) {
                               (model.total_mass_kg * model.params.gravity_mps2 * o.distance_m));
   EXPECT_GT(o.positive_work_J, 0.0);
   EXPECT_DOUBLE_EQ(o.mean_speed_mps, o.distance_m / o.sim_time_s);
+  // the lenient readings can only be lower: sum max >= max sum >= sum, and per joint likewise
+  EXPECT_LT(o.cmt_net_power, o.cmt);
+  EXPECT_LE(o.cmt_net, o.cmt_net_power);
+  EXPECT_LT(o.cmt_joint_net, o.cmt);
+  EXPECT_LE(o.cmt_net, o.cmt_joint_net);
 }
 
 // ---- gait metrics (Section 3.4) -----------------------------------------------------------------
@@ -617,7 +644,7 @@ TEST_F(EvalCli, EvaluatesAGenotypeFileAndWritesTrialsAndKinematics) {
   EXPECT_EQ(rows[0],
             "trial,seed,fitness_m,fell,end_reason,cmt,speed_mps,step_length_m,double_stance_pct,"
             "heel_strikes,torque_cost_Nms,sim_time_s,fall_cause,stance_phases,stance_breaks,"
-            "swing_scuffs");
+            "swing_scuffs,cmt_net_power,cmt_joint_net,cmt_net");
   // the CSV rows are the library's outcomes for the same seed
   TrialConfig c = load_trial_config(src + "/configs/trial/paper2d_lpd.yaml", {"terrain.length=30"});
   const auto outcomes = evaluate_on_terrains(paper_pd_genotype(), c, 5, 3, 1);

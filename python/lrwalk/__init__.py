@@ -74,6 +74,10 @@ OUTCOME_DTYPE = np.dtype(
         ("stance_phases", np.int32),  # 3D: stance phases begun (0 in 2D)
         ("stance_breaks", np.int32),  # 3D: stance phases whose foot lost all contact briefly
         ("swing_scuffs", np.int32),  # 3D: swing-foot scuffs of the ground
+        # the lenient readings of C_mt (docs/REPRODUCTION.md "The definition of C_mt"), 1:
+        ("cmt_net_power", np.float64),  # int max(0, sum_j tau_j phi'_j) dt / (M g distance)
+        ("cmt_joint_net", np.float64),  # sum_j max(0, int tau_j phi'_j dt) / (M g distance)
+        ("cmt_net", np.float64),  # int sum_j tau_j phi'_j dt / (M g distance)
     ]
 )
 

@@ -56,7 +56,7 @@ std::vector<std::string> code_names(Enum e) {
 
 nb::dict outcome_columns(const std::vector<TrialOutcome>& outcomes) {
   const std::size_t n = outcomes.size();
-  std::vector<double> fitness, cmt, speed, step, ds, cost, time, distance, work;
+  std::vector<double> fitness, cmt, cmt_net_power, cmt_joint_net, cmt_net, speed, step, ds, cost, time, distance, work;
   std::vector<bool> fell_flags;
   std::vector<std::int8_t> reason, cause;
   std::vector<std::int32_t> strikes, stance_phases, stance_breaks, swing_scuffs;
@@ -65,6 +65,9 @@ nb::dict outcome_columns(const std::vector<TrialOutcome>& outcomes) {
     fell_flags.push_back(o.fell);
     reason.push_back(static_cast<std::int8_t>(o.reason));
     cmt.push_back(o.cmt);
+    cmt_net_power.push_back(o.cmt_net_power);
+    cmt_joint_net.push_back(o.cmt_joint_net);
+    cmt_net.push_back(o.cmt_net);
     speed.push_back(o.mean_speed_mps);
     step.push_back(o.step_length_m);
     ds.push_back(o.double_stance_pct);
@@ -96,6 +99,9 @@ nb::dict outcome_columns(const std::vector<TrialOutcome>& outcomes) {
   d["stance_phases"] = to_numpy(std::move(stance_phases), {n});
   d["stance_breaks"] = to_numpy(std::move(stance_breaks), {n});
   d["swing_scuffs"] = to_numpy(std::move(swing_scuffs), {n});
+  d["cmt_net_power"] = to_numpy(std::move(cmt_net_power), {n});
+  d["cmt_joint_net"] = to_numpy(std::move(cmt_joint_net), {n});
+  d["cmt_net"] = to_numpy(std::move(cmt_net), {n});
   return d;
 }
 

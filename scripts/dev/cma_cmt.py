@@ -51,6 +51,8 @@ def main() -> None:
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--kinds", default="walk,init", help="gene kinds CMA-ES moves (gene_names kinds)")
     p.add_argument("--networks", default="", help="comma list: only these networks' genes move")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="trial config override, as lrwalk eval --set (repeatable)")
     a = p.parse_args()
 
     a.out.mkdir(parents=True, exist_ok=True)
@@ -58,6 +60,7 @@ def main() -> None:
     overrides = ["torque_budget=1e12", f"time_cap={a.time_cap}"]
     if a.flat:
         overrides.append("terrain.preset=flat")
+    overrides += a.set
 
     def costs(genotypes):
         r = lrwalk.evaluate(genotypes, seeds=[a.seed], terrains=a.terrains, overrides=overrides,

@@ -137,9 +137,9 @@ def audit(path: str, a) -> None:
             phase = f"   (single {single:6.0f} J, double {dbl:6.0f} J)" if a.by_phase else ""
             print(f"  {j:5s} {role:6s}  actuator +{pos:7.0f} J {neg:7.0f} J   limits {lim:7.0f} J{phase}")
     r = readings_of_power(np.array([p[sel] for p in power.values()]), dt, weight_dist)
-    print(f"  C_mt {r['ours']:.3f} (per-joint positive work); other readings (docs/REPRODUCTION.md): "
-          f"net positive power {r['netpower']:.3f}, each joint's net work if positive "
-          f"{r['jointnet']:.3f}, net work {r['net']:.3f}; "
+    print(f"  C_mt {r['cmt']:.3f} (per-joint positive work); other readings (docs/REPRODUCTION.md): "
+          f"net positive power {r['cmt_net_power']:.3f}, each joint's net work if positive "
+          f"{r['cmt_joint_net']:.3f}, net work {r['cmt_net']:.3f}; "
           f"double stance {100 * double[sel].mean():.1f} % of the time")
     for s in "lr":
         over = np.degrees(d[f"q_knee_{s}"][sel])

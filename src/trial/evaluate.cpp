@@ -97,6 +97,9 @@ TrialSummary summarise(std::span<const TrialOutcome> outcomes) {
   s.fitness_m = stats([](const TrialOutcome& o) { return o.fitness_m; }, false);
   s.distance_m = stats([](const TrialOutcome& o) { return o.distance_m; }, false);
   s.cmt = stats([](const TrialOutcome& o) { return o.cmt; }, false);
+  s.cmt_net_power = stats([](const TrialOutcome& o) { return o.cmt_net_power; }, false);
+  s.cmt_joint_net = stats([](const TrialOutcome& o) { return o.cmt_joint_net; }, false);
+  s.cmt_net = stats([](const TrialOutcome& o) { return o.cmt_net; }, false);
   s.mean_speed_mps = stats([](const TrialOutcome& o) { return o.mean_speed_mps; }, false);
   s.step_length_m = stats([](const TrialOutcome& o) { return o.step_length_m; }, false);
   s.double_stance_pct = stats([](const TrialOutcome& o) { return o.double_stance_pct; }, false);
@@ -104,6 +107,9 @@ TrialSummary summarise(std::span<const TrialOutcome> outcomes) {
   s.torque_cost_Nms = stats([](const TrialOutcome& o) { return o.torque_cost_Nms; }, false);
   s.sim_time_s = stats([](const TrialOutcome& o) { return o.sim_time_s; }, false);
   s.walking_cmt = stats([](const TrialOutcome& o) { return o.cmt; }, true);
+  s.walking_cmt_net_power = stats([](const TrialOutcome& o) { return o.cmt_net_power; }, true);
+  s.walking_cmt_joint_net = stats([](const TrialOutcome& o) { return o.cmt_joint_net; }, true);
+  s.walking_cmt_net = stats([](const TrialOutcome& o) { return o.cmt_net; }, true);
   s.walking_speed_mps = stats([](const TrialOutcome& o) { return o.mean_speed_mps; }, true);
   s.walking_step_length_m = stats([](const TrialOutcome& o) { return o.step_length_m; }, true);
   s.walking_double_stance_pct =
@@ -144,6 +150,9 @@ std::string eval_csv_header() {
       .add("stance_phases")
       .add("stance_breaks")
       .add("swing_scuffs")
+      .add("cmt_net_power")
+      .add("cmt_joint_net")
+      .add("cmt_net")
       .take();
 }
 
@@ -153,6 +162,9 @@ std::string eval_csv_row(int index, std::uint64_t seed, const TrialOutcome& o) {
       .add(o.stance_phases)
       .add(o.stance_breaks)
       .add(o.swing_scuffs)
+      .add(o.cmt_net_power)
+      .add(o.cmt_joint_net)
+      .add(o.cmt_net)
       .take();
 }
 

@@ -103,7 +103,13 @@ TrialOutcome trial_outcome(EndReason reason, double distance_m, double end_t_s,
   out.sim_time_s = end_t_s;
   out.torque_cost_Nms = acc.torque_cost_Nms;
   out.positive_work_J = acc.positive_work_J;
-  out.cmt = distance_m > 0.0 ? acc.positive_work_J / (weight_N * distance_m) : kNaN;
+  const auto cmt_of = [&](double work_J) {
+    return distance_m > 0.0 ? work_J / (weight_N * distance_m) : kNaN;
+  };
+  out.cmt = cmt_of(acc.positive_work_J);
+  out.cmt_net_power = cmt_of(acc.net_positive_power_J);
+  out.cmt_joint_net = cmt_of(acc.joint_net_positive_work_J());
+  out.cmt_net = cmt_of(acc.net_work_J);
   out.mean_speed_mps = end_t_s > 0.0 ? distance_m / end_t_s : kNaN;
   out.heel_strikes = gait.heel_strikes;
   out.step_length_m = gait.step_length_m();

@@ -17,7 +17,7 @@ lrwalk = import_lrwalk()
 SHORT_2D = ["torque_budget=400"]
 SHORT_3D = ["time_cap=1.5"]
 FLOAT_COLUMNS = ["fitness_m", "cmt", "step_length_m", "double_stance_pct", "torque_cost_Nms",
-                 "sim_time_s"]
+                 "sim_time_s", "cmt_net_power", "cmt_joint_net", "cmt_net"]
 
 
 def check_same_as_cli(cli, res):

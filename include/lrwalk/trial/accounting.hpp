@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <span>
 
@@ -13,24 +14,43 @@
 
 namespace lrwalk::trial {
 
-/// Torque cost and positive work of the actuators, integrated step by step.
+/// Torque cost and positive work of the actuators, integrated step by step, and the lenient
+/// readings of the work beside it (docs/REPRODUCTION.md "The definition of C_mt"): the paper does
+/// not say whether joints may offset each other's work or a joint its own negative work.
 struct TrialAccounting {
+  /// Joints the readings can account (2D six, 3D seven).
+  static constexpr std::size_t kMaxJoints = 8;
   double torque_cost_Nms = 0.0;  ///< Eq. 4: sum_n int |tau_n| dt
-  double positive_work_J = 0.0;  ///< sum_j int max(0, tau_j phi'_j) dt
+  double positive_work_J = 0.0;  ///< sum_j int max(0, tau_j phi'_j) dt (the C_mt of the trials)
+  double net_positive_power_J = 0.0;  ///< int max(0, sum_j tau_j phi'_j) dt (a shared power bus)
+  double net_work_J = 0.0;            ///< int sum_j tau_j phi'_j dt
+  std::array<double, kMaxJoints> joint_net_work_J{};  ///< int tau_j phi'_j dt, joint by joint
+  /// sum_j max(0, int tau_j phi'_j dt): each joint's net work over the trial, if positive (each
+  /// joint regenerates its own negative work).
+  double joint_net_positive_work_J() const {
+    double w = 0.0;
+    for (double j : joint_net_work_J) w += j > 0.0 ? j : 0.0;
+    return w;
+  }
   /// Adds one step of length dt with constant actuator torques and joint rates (same order;
   /// joint-limit torques are not actuators and are not counted). The trials pass the mean rate
   /// over the step, (phi(t + dt) - phi(t)) / dt, which makes the work that of the step's constant
   /// torque exactly, whatever the integrator.
   void add_step(std::span<const double> torque_Nm, std::span<const double> joint_rate_radps,
                 double dt_s) {
-    double cost = 0.0, work = 0.0;
+    assert(torque_Nm.size() <= kMaxJoints && joint_rate_radps.size() == torque_Nm.size());
+    double cost = 0.0, work = 0.0, net = 0.0;
     for (std::size_t j = 0; j < torque_Nm.size(); ++j) {
       cost += std::abs(torque_Nm[j]);
       const double p = torque_Nm[j] * joint_rate_radps[j];
       work += p > 0.0 ? p : 0.0;
+      net += p;
+      joint_net_work_J[j] += p * dt_s;
     }
     torque_cost_Nms += cost * dt_s;
     positive_work_J += work * dt_s;
+    net_positive_power_J += (net > 0.0 ? net : 0.0) * dt_s;
+    net_work_J += net * dt_s;
   }
   /// The 2D walker's six joints (Joint6 order).
   void add_step(const model2d::Joint6& torque_Nm, const model2d::Joint6& joint_rate_radps,
@@ -105,7 +125,7 @@ struct GaitAccounting {
 
 /// The outcome and the paper's metrics of a trial that ended for `reason` at end_t after the hip
 /// travelled distance_m in x: fitness = distance (Section 2.7.2), C_mt = positive work /
-/// (weight distance) (Section 3.3), mean speed, step length and double stance (Table 5); the
+/// (weight distance) (Section 3.3) and its three lenient readings, mean speed, step length and double stance (Table 5); the
 /// undefined metrics are NaN (see TrialOutcome).
 TrialOutcome trial_outcome(EndReason reason, double distance_m, double end_t_s,
                            const TrialAccounting& acc, const GaitAccounting& gait, double weight_N);

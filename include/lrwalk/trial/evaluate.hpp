@@ -62,8 +62,10 @@ struct TrialSummary {
   // over all trials
   MetricStats fitness_m, distance_m, cmt, mean_speed_mps, step_length_m, double_stance_pct,
       heel_strikes, torque_cost_Nms, sim_time_s;
+  MetricStats cmt_net_power, cmt_joint_net, cmt_net;  ///< the lenient readings of C_mt
   // over the trials that did not fall
   MetricStats walking_cmt, walking_speed_mps, walking_step_length_m, walking_double_stance_pct;
+  MetricStats walking_cmt_net_power, walking_cmt_joint_net, walking_cmt_net;
 };
 TrialSummary summarise(std::span<const TrialOutcome> outcomes);
 
@@ -73,7 +75,7 @@ TrialSummary summarise(std::span<const TrialOutcome> outcomes);
 std::string trials_csv_header();
 std::string trials_csv_row(int index, std::uint64_t seed, const TrialOutcome& outcome);
 /// The CSV of `lrwalk eval`: the columns above, then fall_cause, stance_phases, stance_breaks,
-/// swing_scuffs.
+/// swing_scuffs, cmt_net_power, cmt_joint_net, cmt_net (TrialOutcome).
 std::string eval_csv_header();
 std::string eval_csv_row(int index, std::uint64_t seed, const TrialOutcome& outcome);
 

@@ -89,6 +89,13 @@ struct TrialOutcome {
   double sim_time_s = 0.0;        ///< simulated time at the end, s
   double distance_m = 0.0;        ///< hip x at the end minus hip x at the start, m
   double positive_work_J = 0.0;   ///< positive mechanical work of the six actuators, J
+  /// The lenient readings of C_mt (docs/REPRODUCTION.md "The definition of C_mt"), each the work
+  /// over (total weight * distance) like cmt, NaN with it: the net positive power
+  /// int max(0, sum_j tau_j phi'_j) dt, each joint's net work if positive
+  /// sum_j max(0, int tau_j phi'_j dt), and the net work int sum_j tau_j phi'_j dt.
+  double cmt_net_power = 0.0;
+  double cmt_joint_net = 0.0;
+  double cmt_net = 0.0;
   FallCause fall_cause = FallCause::none;  ///< why it fell (`unclassified` in 2D)
   int stance_phases = 0;  ///< 3D: stance phases begun (touch-downs after >= 0.05 s in the air)
   int stance_breaks = 0;  ///< 3D: stance phases in which the foot lost all contact for < 0.05 s
