@@ -97,6 +97,76 @@ TEST(Experiment, AStageWorkBudgetActsLikeTheTrialOne) {
   EXPECT_NE(a.at("generations.csv"), ref.at("generations.csv"));
 }
 
+// The restart rule (StageConfig::restart, docs/REPRODUCTION.md E18).
+ExperimentConfig restarting_config(const std::string& min_fitness) {
+  return tiny_config({"stages[0].generations=4", "stages[0].restart.after=1",
+                      "stages[0].restart.min_fitness=" + min_fitness, "stages[0].restart.max=2"});
+}
+
+TEST(Experiment, ARestartThatIsNotDueChangesNothing) {
+  // every generation's best walks further than 1 mm: no restart, the run of the plain config
+  const fs::path with = fresh_dir("restart_not_due"), without = fresh_dir("restart_plain");
+  ASSERT_TRUE(run(restarting_config("0.001"), with, false, 2));
+  ASSERT_TRUE(run(tiny_config({"stages[0].generations=4"}), without, false, 2));
+  auto a = outputs(with), b = outputs(without);
+  for (const char* name : {"config.yaml", "checkpoint.yaml"}) {
+    EXPECT_NE(a.at(name), b.at(name));  // the restart key, and the config hash
+    a.erase(name);
+    b.erase(name);
+  }
+  EXPECT_EQ(a, b);
+}
+
+TEST(Experiment, AStageThatDoesNotWalkBeginsAgainFromANewPopulation) {
+  // no walker reaches 1 km: after its first generation the stage begins again, twice, then runs
+  // its 4 generations; the run's generations go on
+  const fs::path dir = fresh_dir("restart_due");
+  std::vector<std::string> messages;
+  RunHooks hooks;
+  hooks.messages = &messages;
+  ASSERT_TRUE(run(restarting_config("1000"), dir, false, 2, hooks));
+  const CsvTable g = csv(dir / "generations.csv");
+  std::vector<int> lpd_stage_gens;
+  std::vector<std::string> lpd_best;
+  for (std::size_t k = 0; k < g.rows.size(); ++k) {
+    EXPECT_EQ(std::stoll(g.rows[k][g.col("generation")]), static_cast<long long>(k));
+    if (g.rows[k][g.col("stage")] != "lpd") continue;
+    lpd_stage_gens.push_back(std::stoi(g.rows[k][g.col("stage_generation")]));
+    lpd_best.push_back(g.rows[k][g.col("max_fitness")]);
+  }
+  EXPECT_EQ(lpd_stage_gens, (std::vector<int>{0, 0, 0, 1, 2, 3}));
+  // each attempt's first population is new
+  EXPECT_NE(lpd_best[0], lpd_best[1]);
+  EXPECT_NE(lpd_best[1], lpd_best[2]);
+  int restarts = 0;
+  for (const auto& m : messages) restarts += m.find("stage 'lpd' restarts (attempt") == 0;
+  EXPECT_EQ(restarts, 2);
+  // the tournament holds the last attempt's elites only
+  const YAML::Node elites = YAML::LoadFile((dir / "elites_lpd.yaml").string());
+  EXPECT_TRUE(elites.IsDefined());
+  EXPECT_TRUE(fs::exists(dir / "best_fil.yaml"));
+
+  // stopped just after the first restart and after the second, then resumed: the same bytes
+  const fs::path resumed = fresh_dir("restart_resumed");
+  RunHooks first, second;
+  first.stop_when = [](const GenerationRecord& r) { return r.generation == 0; };
+  second.stop_when = [](const GenerationRecord& r) { return r.generation == 1; };
+  EXPECT_FALSE(run(restarting_config("1000"), resumed, false, 1, first));
+  EXPECT_NE(read(resumed / "checkpoint.yaml").find("stage_restarts: 1"), std::string::npos);
+  EXPECT_FALSE(run(restarting_config("1000"), resumed, true, 1, second));
+  EXPECT_TRUE(run(restarting_config("1000"), resumed, true, 2));
+  expect_same_outputs(dir, resumed);
+}
+
+TEST(Experiment, ARestartNeedsAStageThatDrawsItsPopulation) {
+  EXPECT_NE(input_error_of([] { (void)tiny_config({"stages[2].restart.after=1"}); })
+                .find("stages[2].restart"),
+            std::string::npos);
+  EXPECT_NE(input_error_of([] { (void)tiny_config({"stages[0].restart.after=3"}); })
+                .find("stages[0].restart.after"),
+            std::string::npos);
+}
+
 TEST(Experiment, A3dRunRefusesAStageWorkBudget) {
   const std::string cfg = std::string(LRWALK_SOURCE_DIR) + "/configs/paper3d/quick.yaml";
   try {

@@ -44,6 +44,10 @@ TEST(ShippedConfigs, Paper2dPipelineHasThePapersStages) {
   EXPECT_EQ(c.stages[2].prune->every, 10);
   EXPECT_EQ(c.stages[2].prune->stop_ratio, 0.9);
   EXPECT_EQ(c.stages[3].generations, 200);  // post-pruning
+  // E18: the LPD stage starts again when it has not walked 10 m by generation 30
+  ASSERT_TRUE(c.stages[0].restart.has_value());
+  EXPECT_EQ(c.stages[0].restart->after, 30);
+  EXPECT_EQ(c.stages[0].restart->min_fitness_m, 10.0);
   for (const auto& s : c.stages) {
     EXPECT_EQ(s.tournament.elites, 50);
     EXPECT_EQ(s.tournament.terrains, 20);

@@ -19,6 +19,9 @@ stages:
     generations: 500
     torque_budget: 3000
     strategy: {sigma: 0.05, alpha_mutation: additive}
+    # not the paper's (docs/REPRODUCTION.md E18): a population that has not walked 10 m by
+    # generation 30 starts again from a new PD population (at most 3 times)
+    restart: {after: 30, min_fitness: 10, max: 3}
   - name: fil
     mask: fil
     init: bootstrap

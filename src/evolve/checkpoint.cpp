@@ -56,6 +56,7 @@ std::string checkpoint_text(const RunState& s, const ConfigHashes& hashes) {
   e << YAML::Key << "evaluations" << YAML::Value << s.evaluations;
   e << YAML::Key << "generation_rows" << YAML::Value << s.generation_rows;
   e << YAML::Key << "stage_started" << YAML::Value << s.stage_started;
+  if (s.stage_restarts > 0) e << YAML::Key << "stage_restarts" << YAML::Value << s.stage_restarts;
   for (const auto& [key, v] : {std::pair{"elite_fitness", &s.elite_fitness},
                                std::pair{"previous_elite_fitness", &s.previous_elite_fitness}}) {
     e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -121,6 +122,8 @@ RunState parse_checkpoint(const std::string& text, const std::string& path,
     s.evaluations = checked_field<long long>(n, path, "evaluations", "an integer");
     s.generation_rows = checked_field<long long>(n, path, "generation_rows", "an integer");
     s.stage_started = checked_field<bool>(n, path, "stage_started", "true or false");
+    if (n["stage_restarts"].IsDefined())
+      s.stage_restarts = checked_field<int>(n, path, "stage_restarts", "an integer");
     for (const auto& x : n["elite_fitness"]) s.elite_fitness.push_back(checked_number(x, path, "elite_fitness"));
     for (const auto& x : n["previous_elite_fitness"])
       s.previous_elite_fitness.push_back(checked_number(x, path, "previous_elite_fitness"));
@@ -180,6 +183,11 @@ void check_checkpoint(const RunState& s, const ExperimentConfig& cfg, const std:
     if (static_cast<int>(s.elites.size()) > st.tournament.elites)
       bad("elites", "at most tournament.elites = " + std::to_string(st.tournament.elites),
           std::to_string(s.elites.size()));
+    const int max_restarts = st.restart ? st.restart->max : 0;
+    if (s.stage_restarts < 0 || s.stage_restarts > max_restarts)
+      bad("stage_restarts",
+          "restarts of stage '" + st.name + "' in [0, " + std::to_string(max_restarts) + "]",
+          std::to_string(s.stage_restarts));
   }
   if (!s.population.empty() && static_cast<int>(s.population.size()) != pop_size)
     bad("population", "the population of " + std::to_string(pop_size) + " genotypes",

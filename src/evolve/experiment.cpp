@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/io.hpp"
@@ -19,18 +20,20 @@ namespace {
 
 std::string fmt(double x) { return format_double(x); }
 
-// The first population of a stage that does not carry one over.
+// The first population of a stage that does not carry one over (of its attempt
+// s.stage_restarts when it was restarted).
 std::vector<Genotype> first_population(const ExperimentConfig& cfg, const RunState& s,
                                        std::uint64_t seed) {
   const StageConfig& st = cfg.stages[static_cast<std::size_t>(s.stage)];
   const auto& layout = experiment_layout(cfg);
   const int pop_size = cfg.stages[0].strategy.population;
   std::vector<Genotype> population;
+  const auto attempt = static_cast<std::uint64_t>(s.stage_restarts);
   const auto mask = control::mask_by_name(st.mask, layout);
   // resolved once here, not at every genotype write (a path to a mask file becomes its portable name)
   const std::string mask_name = control::portable_mask_name(st.mask, mask, layout);
   if (st.init == StageInit::pd) {
-    population = pd_lpd_population(layout, cfg.pd_population, pop_size, seed);
+    population = pd_lpd_population(layout, cfg.pd_population, pop_size, seed, attempt);
     if (!(mask == control::ConnectionMask::lpd(layout)))
       for (auto& g : population) {
         g.mask = mask;
@@ -42,7 +45,7 @@ std::vector<Genotype> first_population(const ExperimentConfig& cfg, const RunSta
                                 : walker::load_genotype(st.bootstrap_from);
     population = bootstrap_population(centre, mask, mask_name,
                                       st.bootstrap_sigma, pop_size, seed,
-                                      static_cast<std::uint64_t>(s.stage), false);
+                                      static_cast<std::uint64_t>(s.stage), false, attempt);
     if (st.bootstrap_learning_rate)
       for (auto& g : population)
         for (auto& a : g.learning_rate) a = *st.bootstrap_learning_rate;
@@ -138,6 +141,7 @@ class RunSession {
   // previous stage goes on), and the stage's announcement
   void begin_stage(const StageConfig& st) {
     if (!s_.stage_started) {
+      s_.stage_restarts = 0;
       if (st.init != StageInit::carry) s_.population = first_population(cfg_, s_, seed_);
       s_.stage_started = true;
       s_.stage_generation = 0;
@@ -167,9 +171,13 @@ class RunSession {
     ++s_.generation;
     bool stage_over = s_.stage_generation >= st.generations;
     if (pruning_stops(st)) stage_over = true;
-    // breed the next population (it continues into a carried stage)
-    s_.population = next_generation(s_.population, fit, st.strategy, seed_,
-                                    static_cast<std::uint64_t>(s_.generation - 1));
+    if (!stage_over && restart_due(st)) {
+      restart_stage(st);
+    } else {
+      // breed the next population (it continues into a carried stage)
+      s_.population = next_generation(s_.population, fit, st.strategy, seed_,
+                                      static_cast<std::uint64_t>(s_.generation - 1));
+    }
     rec.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     dir_.append_generation(rec);
     ++s_.generation_rows;
@@ -178,6 +186,32 @@ class RunSession {
     if (stage_over || s_.generation % cfg_.checkpoint_every == 0) save();
     report(st, rec, out.size());
     return stage_over;
+  }
+
+  // the restart rule (StageConfig::restart): the stage's best is still short of min_fitness
+  // after `after` generations, and restarts are left
+  bool restart_due(const StageConfig& st) const {
+    if (!st.restart || s_.stage_restarts >= st.restart->max ||
+        s_.stage_generation != st.restart->after)
+      return false;
+    return *std::max_element(s_.elite_fitness.begin(), s_.elite_fitness.end()) <
+           st.restart->min_fitness_m;
+  }
+
+  // the stage begins again: a new first population, its generations, elites and ramp from 0
+  void restart_stage(const StageConfig& st) {
+    char best[64];
+    std::snprintf(best, sizeof best, "%.2f m < %g m",
+                  *std::max_element(s_.elite_fitness.begin(), s_.elite_fitness.end()),
+                  st.restart->min_fitness_m);
+    say("stage '" + st.name + "' restarts (attempt " + std::to_string(s_.stage_restarts + 2) +
+        "): its best " + best + " after " + std::to_string(st.restart->after) + " generations");
+    ++s_.stage_restarts;
+    s_.population = first_population(cfg_, s_, seed_);
+    s_.stage_generation = 0;
+    s_.elites.clear();
+    s_.elite_generation.clear();
+    s_.elite_fitness.clear();
   }
 
   // pruning: every `every`-th generation, one link off each member but the elite

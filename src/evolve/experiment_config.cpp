@@ -72,6 +72,14 @@ ExperimentConfig load_experiment_config(const std::string& path,
                              (c.trial3d ? "3d" : "") + ")",
                          "model " + model);
     }
+    if (st.restart && st.init == StageInit::carry)
+      throw InputError(doc.file, ln, key + ".restart",
+                       "a stage that draws its first population (init pd or bootstrap)",
+                       "restart in a carried stage");
+    if (st.restart && st.restart->after >= st.generations)
+      throw InputError(doc.file, ln, key + ".restart.after",
+                       "fewer than the stage's " + std::to_string(st.generations) + " generations",
+                       std::to_string(st.restart->after));
     if (st.prune && s == 0)
       throw InputError(doc.file, ln, key + ".prune", "a previous stage (the pruning reference)",
                        "pruning in the first stage");

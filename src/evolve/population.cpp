@@ -8,9 +8,18 @@ namespace lrwalk::evolve {
 
 using control::Genotype;
 
+namespace {
+// member k's stream of a first population; a restarted stage's attempts have streams of their own
+Rng population_stream(std::uint64_t seed, std::uint64_t stage, std::uint64_t k,
+                      std::uint64_t attempt) {
+  if (attempt == 0) return Rng(StreamPurpose::initial_population, {seed, stage, k});
+  return Rng(StreamPurpose::initial_population, {seed, stage, k, attempt});
+}
+}  // namespace
+
 std::vector<Genotype> pd_lpd_population(const control::ChannelLayout& layout,
                                         const PdPopulationConfig& cfg, int count,
-                                        std::uint64_t seed) {
+                                        std::uint64_t seed, std::uint64_t attempt) {
   const int nn = layout.num_networks();
   if (static_cast<int>(cfg.kp_Nm_per_rad.size()) != nn ||
       static_cast<int>(cfg.kd_Nms_per_rad.size()) != nn)
@@ -19,7 +28,7 @@ std::vector<Genotype> pd_lpd_population(const control::ChannelLayout& layout,
   std::vector<Genotype> pop;
   pop.reserve(count);
   for (int k = 0; k < count; ++k) {
-    Rng rng(StreamPurpose::initial_population, {seed, 0, static_cast<std::uint64_t>(k)});
+    Rng rng = population_stream(seed, 0, static_cast<std::uint64_t>(k), attempt);
     Genotype g = Genotype::zeros(layout, mask, control::OutputMode::torque, true);
     std::vector<double> set(nn);
     for (auto& s : set) s = rng.uniform(cfg.set_min_rad, cfg.set_max_rad);
@@ -39,7 +48,7 @@ std::vector<Genotype> bootstrap_population(const Genotype& centre,
                                            const control::ConnectionMask& mask,
                                            const std::string& mask_name, double sigma, int count,
                                            std::uint64_t seed, std::uint64_t stage,
-                                           bool keep_centre) {
+                                           bool keep_centre, std::uint64_t attempt) {
   Genotype base = centre;
   base.mask = mask;
   base.mask_name = mask_name;
@@ -49,7 +58,7 @@ std::vector<Genotype> bootstrap_population(const Genotype& centre,
   for (int k = 0; k < count; ++k) {
     Genotype g = base;
     if (!(keep_centre && k == 0)) {
-      Rng rng(StreamPurpose::initial_population, {seed, stage, static_cast<std::uint64_t>(k)});
+      Rng rng = population_stream(seed, stage, static_cast<std::uint64_t>(k), attempt);
       for (int n = 0; n < mask.num_networks(); ++n)
         for (int i = 0; i < mask.num_inputs(); ++i)
           if (mask(n, i)) {

@@ -26,6 +26,7 @@ struct RunState {
   long long evaluations = 0;
   long long generation_rows = 0;  ///< lines of generations.csv after the header
   bool stage_started = false;     ///< the stage's first population exists
+  int stage_restarts = 0;         ///< times the stage began again (StageConfig::restart)
   std::vector<control::Genotype> population;   ///< to be evaluated next
   std::vector<double> elite_fitness;           ///< best fitness of each generation of this stage
   std::vector<control::Genotype> elites;       ///< the last tournament.elites elites of the stage

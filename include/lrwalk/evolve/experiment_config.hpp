@@ -76,6 +76,23 @@ struct RoughnessRamp {
   }
 };
 
+/// Starting a stage over when its population has not learnt to walk (not the paper's, whose 50
+/// LPD runs all walked; docs/REPRODUCTION.md E18): when the stage's best fitness is still below
+/// min_fitness after `after` generations, the stage begins again from a new first population
+/// drawn from streams of its own, at most `max` times. The run's generation count goes on; the
+/// stage's generation, its elites and its roughness ramp start again.
+struct RestartConfig {
+  int after = 30;               ///< stage generations before the check
+  double min_fitness_m = 10.0;  ///< the best of those generations must reach this, m
+  int max = 3;                  ///< restarts at most
+  template <class V>
+  void visit(V& v) {
+    v("after", after, between(1, 1e7));
+    v("min_fitness", min_fitness_m, above(0, "m"));
+    v("max", max, between(1, 1000));
+  }
+};
+
 /// One stage of the pipeline.
 struct StageConfig {
   std::string name = "lpd";
@@ -100,6 +117,7 @@ struct StageConfig {
   /// Terrain preset of this stage's evaluations; empty: the trial's terrain.
   std::string terrain;
   std::optional<RoughnessRamp> roughness;  ///< absent: every generation at multiplier 1
+  std::optional<RestartConfig> restart;    ///< absent: no restarts (init pd or bootstrap only)
   /// The roughness multiplier of stage generation g (0-based).
   double roughness_at(int g) const {
     if (!roughness) return 1.0;
@@ -122,6 +140,7 @@ struct StageConfig {
     v("tournament", tournament);
     v("terrain", terrain);
     v("roughness", roughness);
+    v("restart", restart);
   }
 };
 

@@ -35,18 +35,22 @@ struct PdPopulationConfig {
   }
 };
 
-/// count PD-initialised LPD genotypes for a layout, drawn from streams keyed by (seed, 0, index).
+/// count PD-initialised LPD genotypes for a layout, drawn from streams keyed by (seed, 0, index),
+/// or (seed, 0, index, attempt) for a restarted stage's attempt > 0.
 std::vector<control::Genotype> pd_lpd_population(const control::ChannelLayout& layout,
                                                  const PdPopulationConfig& cfg, int count,
-                                                 std::uint64_t seed);
+                                                 std::uint64_t seed, std::uint64_t attempt = 0);
 
 /// Bootstrapping (Section 2.7.4): count genotypes on the given mask centred on `centre` (its
 /// weights where both masks connect, zero elsewhere), with N(0, sigma) added to every connected
-/// weight of walk and init, drawn from streams keyed by (seed, stage, index); member 0 is the centre itself (on the new mask) when keep_centre.
+/// weight of walk and init, drawn from streams keyed by (seed, stage, index), or (seed, stage,
+/// index, attempt) for a restarted stage's attempt > 0; member 0 is the centre itself (on the new
+/// mask) when keep_centre.
 std::vector<control::Genotype> bootstrap_population(const control::Genotype& centre,
                                                     const control::ConnectionMask& mask,
                                                     const std::string& mask_name, double sigma,
                                                     int count, std::uint64_t seed,
-                                                    std::uint64_t stage, bool keep_centre);
+                                                    std::uint64_t stage, bool keep_centre,
+                                                    std::uint64_t attempt = 0);
 
 }  // namespace lrwalk::evolve
