@@ -52,13 +52,14 @@ evolve::Progress make_progress() {
     if (tty) std::fprintf(stderr, "\r\033[K");
     std::fprintf(stderr, "lrwalk: %s\n", m.c_str());
   };
-  p.generation = [tty](const evolve::GenerationRecord& r, double eps, double eta_s) {
+  p.generation = [tty](const evolve::GenerationRecord& r, double eps, const evolve::Eta& eta) {
     char line[256];
     std::snprintf(line, sizeof line,
                   "%s gen %d (run gen %lld): best %.2f m, mean %.2f m, falls %.0f%%, %.0f eval/s, "
-                  "ETA %.0f min",
+                  "ETA stage %.0f min, run %s%.0f min",
                   r.stage.c_str(), r.stage_generation, r.generation, r.max_fitness, r.mean_fitness,
-                  r.fall_pct, eps, eta_s / 60.0);
+                  r.fall_pct, eps, eta.stage_s / 60.0, eta.run_is_bound ? "<= " : "",
+                  eta.run_s / 60.0);
     if (tty) std::fprintf(stderr, "\r\033[K%s", line);
     else std::fprintf(stderr, "%s\n", line);
     std::fflush(stderr);

@@ -188,7 +188,7 @@ inline bool run(const ExperimentConfig& cfg, const fs::path& dir, bool resume, i
                          : parallel::make_openmp_evaluator(trial::make_trial2d_runner(cfg.trial), threads);
   std::atomic<bool> stop{false};
   Progress p;
-  p.generation = [&](const GenerationRecord& r, double, double) {
+  p.generation = [&](const GenerationRecord& r, double, const Eta&) {
     if (hooks.stop_when && hooks.stop_when(r)) stop = true;
     if (hooks.crash_when && hooks.crash_when(r)) throw SimulatedCrash();
   };

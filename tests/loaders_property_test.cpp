@@ -318,7 +318,7 @@ bool run_dir(const fs::path& dir, const std::string& config, bool resume, long l
   auto ev = parallel::make_serial_evaluator(trial::make_trial2d_runner(cfg.trial));
   std::atomic<bool> stop{false};
   evolve::Progress progress;
-  progress.generation = [&](const evolve::GenerationRecord& r, double, double) {
+  progress.generation = [&](const evolve::GenerationRecord& r, double, const evolve::Eta&) {
     if (stop_after >= 0 && r.generation >= stop_after) stop = true;
   };
   return evolve::run_experiment(cfg, 5, dir.string(), *ev, resume, progress, &stop);

@@ -117,7 +117,6 @@ class RunSession {
       hashes_ = dir_.start(config_text, seed_);
     }
     s_.run_seed = seed_;
-    t_run_ = std::chrono::steady_clock::now();
     return true;
   }
 
@@ -150,6 +149,8 @@ class RunSession {
       s_.elite_fitness.clear();
       save();
     }
+    stage_wall_s_ = 0.0;
+    stage_gens_this_session_ = 0;
     say("stage '" + st.name + "' (" + std::to_string(st.generations) + " generations" +
         (st.prune ? " at most, pruning" : "") +
         (st.init == StageInit::carry ? ", masks carried over" : ", mask " + st.mask) +
@@ -181,7 +182,6 @@ class RunSession {
     rec.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     dir_.append_generation(rec);
     ++s_.generation_rows;
-    ++gens_this_session_;
     if (stage_over) s_.stage_generation = st.generations;  // marks the stage's evolution done
     if (stage_over || s_.generation % cfg_.checkpoint_every == 0) save();
     report(st, rec, out.size());
@@ -287,17 +287,23 @@ class RunSession {
     return true;
   }
 
-  // the progress line: evaluations per second and the time left at this session's pace
-  void report(const StageConfig& st, const GenerationRecord& rec, std::size_t tasks) const {
+  // the progress line: evaluations per second and the time left at the pace of this session's
+  // generations of the current stage (a pruning stage, this one or a later one, counts at its
+  // maximum length)
+  void report(const StageConfig& st, const GenerationRecord& rec, std::size_t tasks) {
+    stage_wall_s_ += rec.wall_s;
+    ++stage_gens_this_session_;
     if (!progress_.generation) return;
-    const double el =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run_).count();
-    long long left = st.generations - s_.stage_generation;
-    for (std::size_t k = static_cast<std::size_t>(s_.stage) + 1; k < cfg_.stages.size(); ++k)
-      left += cfg_.stages[k].generations;
-    const double per_gen = el / static_cast<double>(gens_this_session_);
-    progress_.generation(rec, static_cast<double>(tasks) / rec.wall_s,
-                         per_gen * static_cast<double>(left));
+    const double per_gen = stage_wall_s_ / static_cast<double>(stage_gens_this_session_);
+    Eta eta;
+    eta.stage_s = per_gen * (st.generations - s_.stage_generation);
+    eta.run_s = eta.stage_s;
+    eta.run_is_bound = st.prune.has_value();
+    for (std::size_t k = static_cast<std::size_t>(s_.stage) + 1; k < cfg_.stages.size(); ++k) {
+      eta.run_s += per_gen * cfg_.stages[k].generations;
+      eta.run_is_bound = eta.run_is_bound || cfg_.stages[k].prune.has_value();
+    }
+    progress_.generation(rec, static_cast<double>(tasks) / rec.wall_s, eta);
   }
 
   // the stage's winner: the pruning reference for a stage that follows, the tournament, the
@@ -339,8 +345,8 @@ class RunSession {
   RunState s_;
   ConfigHashes hashes_;
   std::vector<StageResult> results_;
-  std::chrono::steady_clock::time_point t_run_;
-  long long gens_this_session_ = 0;
+  double stage_wall_s_ = 0.0;          // this session's generations of the current stage
+  long long stage_gens_this_session_ = 0;
 };
 
 }  // namespace

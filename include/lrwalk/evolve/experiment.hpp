@@ -17,9 +17,17 @@
 
 namespace lrwalk::evolve {
 
+/// The time left, at the pace of this session's generations of the current stage.
+struct Eta {
+  double stage_s = 0.0;  ///< the current stage's generations left
+  double run_s = 0.0;    ///< and every later stage's (tournaments not counted)
+  /// a later pruning stage is counted at its maximum length (its stop rule may end it sooner)
+  bool run_is_bound = false;
+};
+
 /// Progress callbacks (the app prints them).
 struct Progress {
-  std::function<void(const GenerationRecord&, double evals_per_s, double eta_s)> generation;
+  std::function<void(const GenerationRecord&, double evals_per_s, const Eta& eta)> generation;
   std::function<void(const std::string& message)> message;
 };
 
