@@ -64,6 +64,15 @@ def _resample(y: np.ndarray, n: int) -> np.ndarray:
     return np.interp(np.linspace(0.0, 1.0, n), np.linspace(0.0, 1.0, len(y)), y)
 
 
+def last_attempt(stage_rows):
+    """A stage's generations in run order, from its last start: a stage that restarted
+    (stages[].restart, docs/CONFIG.md) begins again at stage generation 0, and its result is the
+    last attempt's."""
+    g = stage_rows.sort_values("generation")
+    starts = np.flatnonzero(g["stage_generation"].to_numpy(int) == 0)
+    return g.iloc[starts[-1]:] if len(starts) else g
+
+
 def curve_groups(runs: list[Run]) -> list[CurveGroup]:
     """Groups runs by stage sequence and lays every group's stages end to end."""
     by_seq: dict[tuple, list[Run]] = {}
@@ -78,8 +87,7 @@ def curve_groups(runs: list[Run]) -> list[CurveGroup]:
             per_run = []
             for r in members:
                 assert r.generations is not None  # members have generations (above)
-                g = r.generations[r.generations["stage"].astype(str) == name]
-                g = g.sort_values("stage_generation")
+                g = last_attempt(r.generations[r.generations["stage"].astype(str) == name])
                 scale = LPD_SCALE if r.stages[si].framework == "LPD" else 1.0
                 per_run.append((scale * g["max_fitness"].to_numpy(float),
                                 scale * g["mean_fitness"].to_numpy(float), r.stages[si]))

@@ -1,6 +1,7 @@
 """Figure 4: stages end to end, LPD scaled by 1/3, pruning rescaled to its mean length."""
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from conftest import RUN_LPD_ONLY, RUNS_PRUNED
@@ -35,3 +36,12 @@ def test_lpd_fitness_is_scaled_by_a_third_and_groups_follow_stage_sequences(tmp_
     assert np.all(np.isnan(sd1))                       # one run: no sd
     png, svg = fitness_figure.plot_fitness(groups, tmp_path)
     assert png.stat().st_size > 10_000 and svg.read_text().startswith("<?xml")
+
+
+def test_a_restarted_stage_shows_its_last_attempt():
+    rows = pd.DataFrame({"generation": [0, 1, 2, 3, 4, 5], "stage": ["lpd"] * 6,
+                         "stage_generation": [0, 1, 0, 1, 2, 3],
+                         "max_fitness": [1.0, 2.0, 5.0, 6.0, 7.0, 8.0]})
+    last = fitness_figure.last_attempt(rows.iloc[::-1])
+    assert last["max_fitness"].tolist() == [5.0, 6.0, 7.0, 8.0]
+    assert fitness_figure.last_attempt(rows.iloc[2:])["generation"].tolist() == [2, 3, 4, 5]
