@@ -62,7 +62,8 @@ TEST(Golden, PaperLpdWinnerOnPaperTerrain) {
 }
 
 // lrwalk eval configs/genotypes/paper2d/lpd_seed<S>.yaml -n 3 --seed 5: the shipped LPD winners
-// of the paper pipeline (session 3 defaults: 10x Table 2 limit gains)
+// of the paper pipeline (session 3 defaults: 10x Table 2 limit gains; seed 4 from
+// pipeline_both.yaml, whose LPD stage is the paper's, session 9)
 TEST(Golden, ShippedPaper2dLpdWinners) {
   const Golden seed2[] = {
       {8.153940185898039, 1014.0360632845188, 5.298800000002333, trial::EndReason::flight},
@@ -72,14 +73,20 @@ TEST(Golden, ShippedPaper2dLpdWinners) {
       {8.88781493876002, 1074.616477113952, 5.737400000003259, trial::EndReason::hip_low},
       {27.162749081878445, 3000.015503582087, 15.344799999990915, trial::EndReason::budget},
       {26.17246795689904, 3000.003869135988, 15.58259999999036, trial::EndReason::budget}};
+  const Golden seed4[] = {
+      {8.193804026192486, 1045.5107486293223, 5.5098000000027785, trial::EndReason::flight},
+      {26.794503280443685, 3000.0940751442968, 15.44979999999067, trial::EndReason::budget},
+      {25.391253631964556, 3000.0213726663223, 15.72919999999002, trial::EndReason::budget}};
   expect_shipped_2d("lpd_seed2.yaml", trial::TrialConfig{}, seed2);
   expect_shipped_2d("lpd_seed3.yaml", trial::TrialConfig{}, seed3);
+  expect_shipped_2d("lpd_seed4.yaml", trial::TrialConfig{}, seed4);
 }
 
 // lrwalk eval configs/genotypes/paper2d/<file> -n 3 --seed 5 --set torque_budget=1000: the shipped
 // FIL walkers: fil_best.yaml (session 8, docs/REPRODUCTION.md E9), the FIL winners of the paper
-// pipeline, seeds 2 and 3 (sessions 6 and 7: 500 LPD + 3000 FIL generations), and seed 3's
-// post-pruning (SIL) winner (session 7)
+// pipeline, seeds 2 and 3 (sessions 6 and 7: 500 LPD + 3000 FIL generations), seed 3's
+// post-pruning (SIL) winner (session 7), and the FIL winner of pipeline_both.yaml, seed 4
+// (session 10)
 TEST(Golden, ShippedPaper2dFilWalkers) {
   const Golden best[] = {
       {17.745018785641992, 1000.0258578989839, 11.655399999999513, trial::EndReason::budget},
@@ -97,8 +104,13 @@ TEST(Golden, ShippedPaper2dFilWalkers) {
       {5.583680670926549, 334.33349379183966, 3.756799999999619, trial::EndReason::flight},
       {19.426733432182377, 1000.0006664362521, 11.704799999999398, trial::EndReason::budget},
       {18.927362821130153, 1000.0000292959148, 11.688199999999437, trial::EndReason::budget}};
+  const Golden seed4[] = {
+      {7.7803084967130385, 550.9632774837131, 5.612200000002995, trial::EndReason::flight},
+      {19.05905470055612, 1000.0031003494681, 12.519999999997498, trial::EndReason::budget},
+      {3.528983130865857, 245.92832856055225, 2.8109999999997233, trial::EndReason::flight}};
   const auto cfg = trial::load_trial_config("", {"torque_budget=1000"});
   expect_shipped_2d("fil_best.yaml", cfg, best);
+  expect_shipped_2d("fil_seed4.yaml", cfg, seed4);
   expect_shipped_2d("fil_seed2.yaml", cfg, seed2);
   expect_shipped_2d("fil_seed3.yaml", cfg, seed3);
   expect_shipped_2d("sil_seed3.yaml", cfg, sil3);
