@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "evolve_fixtures.hpp"
+#include "lrwalk/core/stats.hpp"
 
 namespace lrwalk::evolve {
 namespace {
@@ -165,6 +166,35 @@ TEST(Experiment, ARestartNeedsAStageThatDrawsItsPopulation) {
   EXPECT_NE(input_error_of([] { (void)tiny_config({"stages[0].restart.after=3"}); })
                 .find("stages[0].restart.after"),
             std::string::npos);
+}
+
+// evaluation_terrains (docs/REPRODUCTION.md E19): each member walks k terrains, its fitness the
+// mean; the first generation's best and mean, recomputed from the trials themselves
+TEST(Experiment, AMemberOnSeveralTerrainsHasItsMeanDistanceAsFitness) {
+  const fs::path dir = fresh_dir("evaluation_terrains");
+  const ExperimentConfig cfg = tiny_config({"stages[0].evaluation_terrains=3"});
+  ASSERT_TRUE(run(cfg, dir, false, 2));
+  const CsvTable g = csv(dir / "generations.csv");
+  EXPECT_EQ(std::stoll(g.rows[0][g.col("evaluations")]), 36);
+  EXPECT_EQ(std::stoll(g.rows[3][g.col("evaluations")]), 3 * 36 + 12);  // fil: one terrain again
+
+  const auto pd = pd_lpd_population(L(), cfg.pd_population, 12, kSeed);
+  std::vector<trial::EvalTask> tasks(36);
+  for (std::size_t t = 0; t < 36; ++t)
+    tasks[t] = stage_task(cfg.stages[0], pd[t % 12], trial::TerrainKind::evolution, kSeed, 0, t,
+                          Ground{});
+  std::vector<trial::TrialOutcome> out(36);
+  parallel::make_serial_evaluator(trial::make_trial2d_runner(cfg.trial))->evaluate(tasks, out);
+  std::vector<double> fit(12);
+  int falls = 0;
+  for (std::size_t i = 0; i < 12; ++i)
+    fit[i] = (out[i].fitness_m + out[i + 12].fitness_m + out[i + 24].fitness_m) / 3;
+  for (const auto& o : out) falls += o.fell;
+  EXPECT_EQ(std::stod(g.rows[0][g.col("max_fitness")]), *std::max_element(fit.begin(), fit.end()));
+  EXPECT_EQ(std::stod(g.rows[0][g.col("mean_fitness")]), mean_sd(fit).mean);
+  EXPECT_EQ(std::stod(g.rows[0][g.col("fall_pct")]), 100.0 * falls / 36.0);
+  // and the three trials of a member differ (three terrains, not one three times)
+  EXPECT_NE(out[0].fitness_m, out[12].fitness_m);
 }
 
 TEST(Experiment, A3dRunRefusesAStageWorkBudget) {

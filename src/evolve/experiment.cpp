@@ -162,8 +162,7 @@ class RunSession {
     const auto t0 = std::chrono::steady_clock::now();
     prune_population(st);
     const std::vector<TrialOutcome> out = evaluate_population(st, evolution_terrain);
-    std::vector<double> fit(out.size());
-    for (std::size_t i = 0; i < out.size(); ++i) fit[i] = out[i].fitness_m;
+    const std::vector<double> fit = member_fitness(st, out);
     const int best = rank_by_fitness(fit)[0];
     GenerationRecord rec = generation_record(st, out, fit, best);
     keep_elite(st, best, fit[best]);
@@ -223,28 +222,47 @@ class RunSession {
     }
   }
 
-  // each member on a fresh terrain of its own
+  // each member on fresh terrains of its own (stage.evaluation_terrains of them): trial j of
+  // member i is task i + j * population, on the terrain of stream index i + j * population
   std::vector<TrialOutcome> evaluate_population(const StageConfig& st, int evolution_terrain) {
     const Ground ground{evolution_terrain, st.roughness_at(s_.stage_generation)};
-    std::vector<trial::EvalTask> tasks(s_.population.size());
-    for (std::size_t i = 0; i < tasks.size(); ++i)
-      tasks[i] = stage_task(st, s_.population[i], trial::TerrainKind::evolution, seed_,
-                            static_cast<std::uint64_t>(s_.generation), i, ground);
+    const std::size_t n = s_.population.size();
+    std::vector<trial::EvalTask> tasks(n * static_cast<std::size_t>(st.evaluation_terrains));
+    for (std::size_t t = 0; t < tasks.size(); ++t)
+      tasks[t] = stage_task(st, s_.population[t % n], trial::TerrainKind::evolution, seed_,
+                            static_cast<std::uint64_t>(s_.generation), t, ground);
     std::vector<TrialOutcome> out(tasks.size());
     ev_.evaluate(tasks, out);
     s_.evaluations += static_cast<long long>(tasks.size());
     return out;
   }
 
-  // the generation's row of generations.csv (all but its wall time)
+  // each member's fitness: its distance, or its mean distance over its evaluation terrains
+  std::vector<double> member_fitness(const StageConfig& st,
+                                     const std::vector<TrialOutcome>& out) const {
+    const std::size_t n = s_.population.size();
+    std::vector<double> fit(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (st.evaluation_terrains == 1) {
+        fit[i] = out[i].fitness_m;
+        continue;
+      }
+      double sum = 0.0;
+      for (int j = 0; j < st.evaluation_terrains; ++j)
+        sum += out[i + static_cast<std::size_t>(j) * n].fitness_m;
+      fit[i] = sum / st.evaluation_terrains;
+    }
+    return fit;
+  }
+
+  // the generation's row of generations.csv (all but its wall time); fall_pct over all trials
+  
   GenerationRecord generation_record(const StageConfig& st, const std::vector<TrialOutcome>& out,
                                      const std::vector<double>& fit, int best) const {
     double conn = 0;
     int falls = 0;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      falls += out[i].fell;
-      conn += s_.population[i].mask.count();
-    }
+    for (const TrialOutcome& o : out) falls += o.fell;
+    for (const Genotype& g : s_.population) conn += g.mask.count();
     const MeanSd fitness = mean_sd(fit);
     GenerationRecord rec;
     rec.generation = s_.generation;
@@ -253,7 +271,7 @@ class RunSession {
     rec.max_fitness = fit[static_cast<std::size_t>(best)];
     rec.mean_fitness = fitness.mean;
     rec.sd_fitness = fitness.sd;
-    rec.fall_pct = 100.0 * falls / static_cast<double>(fit.size());
+    rec.fall_pct = 100.0 * falls / static_cast<double>(out.size());
     rec.evaluations = s_.evaluations;
     rec.elite_connections = s_.population[static_cast<std::size_t>(best)].mask.count();
     rec.mean_connections = conn / static_cast<double>(fit.size());

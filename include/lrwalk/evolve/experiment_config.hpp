@@ -118,6 +118,9 @@ struct StageConfig {
   std::string terrain;
   std::optional<RoughnessRamp> roughness;  ///< absent: every generation at multiplier 1
   std::optional<RestartConfig> restart;    ///< absent: no restarts (init pd or bootstrap only)
+  /// Terrains each member walks per generation; its fitness is the mean distance (the paper: 1,
+  /// "the terrain is randomly regenerated for each fitness evaluation"; docs/REPRODUCTION.md E19).
+  int evaluation_terrains = 1;
   /// The roughness multiplier of stage generation g (0-based).
   double roughness_at(int g) const {
     if (!roughness) return 1.0;
@@ -141,6 +144,7 @@ struct StageConfig {
     v("terrain", terrain);
     v("roughness", roughness);
     v("restart", restart);
+    v("evaluation_terrains", evaluation_terrains, between(1, 1000));
   }
 };
 
