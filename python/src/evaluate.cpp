@@ -56,7 +56,8 @@ std::vector<std::string> code_names(Enum e) {
 
 nb::dict outcome_columns(const std::vector<TrialOutcome>& outcomes) {
   const std::size_t n = outcomes.size();
-  std::vector<double> fitness, cmt, cmt_net_power, cmt_joint_net, cmt_net, speed, step, ds, cost, time, distance, work;
+  std::vector<double> fitness, cmt, cmt_net_power, cmt_joint_net, cmt_net, speed, step, ds, cost,
+      time, distance, work;
   std::vector<bool> fell_flags;
   std::vector<std::int8_t> reason, cause;
   std::vector<std::int32_t> strikes, stance_phases, stance_breaks, swing_scuffs;

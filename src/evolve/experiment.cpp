@@ -143,10 +143,7 @@ class RunSession {
       s_.stage_restarts = 0;
       if (st.init != StageInit::carry) s_.population = first_population(cfg_, s_, seed_);
       s_.stage_started = true;
-      s_.stage_generation = 0;
-      s_.elites.clear();
-      s_.elite_generation.clear();
-      s_.elite_fitness.clear();
+      clear_stage_progress();
       save();
     }
     stage_wall_s_ = 0.0;
@@ -190,23 +187,28 @@ class RunSession {
   // the restart rule (StageConfig::restart): the stage's best is still short of min_fitness
   // after `after` generations, and restarts are left
   bool restart_due(const StageConfig& st) const {
-    if (!st.restart || s_.stage_restarts >= st.restart->max ||
-        s_.stage_generation != st.restart->after)
-      return false;
-    return *std::max_element(s_.elite_fitness.begin(), s_.elite_fitness.end()) <
-           st.restart->min_fitness_m;
+    return st.restart && s_.stage_restarts < st.restart->max &&
+           s_.stage_generation == st.restart->after && stage_best() < st.restart->min_fitness_m;
   }
 
   // the stage begins again: a new first population, its generations, elites and ramp from 0
   void restart_stage(const StageConfig& st) {
     char best[64];
-    std::snprintf(best, sizeof best, "%.2f m < %g m",
-                  *std::max_element(s_.elite_fitness.begin(), s_.elite_fitness.end()),
-                  st.restart->min_fitness_m);
+    std::snprintf(best, sizeof best, "%.2f m < %g m", stage_best(), st.restart->min_fitness_m);
     say("stage '" + st.name + "' restarts (attempt " + std::to_string(s_.stage_restarts + 2) +
         "): its best " + best + " after " + std::to_string(st.restart->after) + " generations");
     ++s_.stage_restarts;
     s_.population = first_population(cfg_, s_, seed_);
+    clear_stage_progress();
+  }
+
+  // the best fitness of the stage's generations so far (of its current attempt)
+  double stage_best() const {
+    return *std::max_element(s_.elite_fitness.begin(), s_.elite_fitness.end());
+  }
+
+  // a stage (or its new attempt) begins: no generations, no elites yet
+  void clear_stage_progress() {
     s_.stage_generation = 0;
     s_.elites.clear();
     s_.elite_generation.clear();
@@ -243,12 +245,8 @@ class RunSession {
     const std::size_t n = s_.population.size();
     std::vector<double> fit(n);
     for (std::size_t i = 0; i < n; ++i) {
-      if (st.evaluation_terrains == 1) {
-        fit[i] = out[i].fitness_m;
-        continue;
-      }
-      double sum = 0.0;
-      for (int j = 0; j < st.evaluation_terrains; ++j)
+      double sum = out[i].fitness_m;  // one terrain: exactly the distance (x / 1 == x)
+      for (int j = 1; j < st.evaluation_terrains; ++j)
         sum += out[i + static_cast<std::size_t>(j) * n].fitness_m;
       fit[i] = sum / st.evaluation_terrains;
     }
@@ -256,7 +254,6 @@ class RunSession {
   }
 
   // the generation's row of generations.csv (all but its wall time); fall_pct over all trials
-  
   GenerationRecord generation_record(const StageConfig& st, const std::vector<TrialOutcome>& out,
                                      const std::vector<double>& fit, int best) const {
     double conn = 0;

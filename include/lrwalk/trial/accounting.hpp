@@ -125,8 +125,8 @@ struct GaitAccounting {
 
 /// The outcome and the paper's metrics of a trial that ended for `reason` at end_t after the hip
 /// travelled distance_m in x: fitness = distance (Section 2.7.2), C_mt = positive work /
-/// (weight distance) (Section 3.3) and its three lenient readings, mean speed, step length and double stance (Table 5); the
-/// undefined metrics are NaN (see TrialOutcome).
+/// (weight distance) (Section 3.3) and its three lenient readings, mean speed, step length and
+/// double stance (Table 5); the undefined metrics are NaN (see TrialOutcome).
 TrialOutcome trial_outcome(EndReason reason, double distance_m, double end_t_s,
                            const TrialAccounting& acc, const GaitAccounting& gait, double weight_N);
 
