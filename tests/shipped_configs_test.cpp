@@ -77,6 +77,19 @@ TEST(ShippedConfigs, RsilRunsOnThePapersReducedMask) {
   EXPECT_EQ(c.stages[1].init, StageInit::bootstrap);
 }
 
+// The RSIL runs bootstrap "as with the FIL controller": their LPD stage, first population and
+// bootstrap are the pipeline's, so the two files cannot drift apart (they did until session 11).
+TEST(ShippedConfigs, RsilIsThePipelinesLpdAndFilStagesOnTheReducedMask) {
+  auto rsil = load_experiment_config(kConfigs + "paper2d/rsil.yaml");
+  auto paper = load_experiment_config(kConfigs + "paper2d/pipeline.yaml");
+  ASSERT_EQ(rsil.stages.size(), 2u);
+  paper.stages.resize(2);
+  rsil.seed = paper.seed;
+  rsil.stages[1].name = paper.stages[1].name;
+  rsil.stages[1].mask = paper.stages[1].mask;
+  EXPECT_EQ(write_config(rsil), write_config(paper));
+}
+
 TEST(ShippedConfigs, TrialConfigsLoadWithTheirBudgets) {
   EXPECT_EQ(trial::load_trial_config(kConfigs + "trial/paper2d_lpd.yaml").torque_budget_Nms, 3000);
   EXPECT_EQ(trial::load_trial_config(kConfigs + "trial/paper2d_fil.yaml").torque_budget_Nms, 1000);
