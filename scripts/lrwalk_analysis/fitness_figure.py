@@ -1,8 +1,10 @@
 """Figure 4: fitness against generation over all stages, mean and maximum with +-sd bands across
 runs (Section 3.1). As in the paper, LPD fitness is scaled by 1/3 (LPD walkers had three times the
 torque budget) and each run's pruning phase, whose length the stop rule sets, is rescaled to the
-mean length before averaging. Runs with different stage sequences (e.g. the RSIL runs of
-Figure 4b beside the FIL runs) are drawn as separate groups."""
+mean length before averaging; a run whose pruning phase did not finish (stopped by hand, or still
+running) while others' did is left out from the pruning phase on, since its length is not the stop
+rule's. Runs with different stage sequences (e.g. the RSIL runs of Figure 4b beside the FIL runs)
+are drawn as separate groups."""
 
 from __future__ import annotations
 
@@ -23,7 +25,8 @@ class StageSpan:
     start: int               # first x (generation on the common axis)
     length: int              # generations on the common axis
     rescaled: bool           # True if runs were resampled to the mean length
-    lengths: list[int]       # each run's own length of the stage
+    lengths: list[int]       # each drawn run's own length of the stage
+    left_out: list[str] = dataclasses.field(default_factory=list)  # runs not drawn from here on
 
 
 @dataclasses.dataclass
@@ -83,6 +86,7 @@ def curve_groups(runs: list[Run]) -> list[CurveGroup]:
     for seq, members in by_seq.items():
         spans, cols_max, cols_mean = [], [], []
         start = 0
+        left_out: set[int] = set()   # members not drawn from a stage on
         for si, name in enumerate(seq):
             per_run = []
             for r in members:
@@ -91,22 +95,30 @@ def curve_groups(runs: list[Run]) -> list[CurveGroup]:
                 scale = LPD_SCALE if r.stages[si].framework == "LPD" else 1.0
                 per_run.append((scale * g["max_fitness"].to_numpy(float),
                                 scale * g["mean_fitness"].to_numpy(float), r.stages[si]))
-            lengths = [len(p[0]) for p in per_run]
+            # a pruning phase stopped before its rule fired has no length of its own to rescale:
+            # where other runs' finished, that run is left out from here on
+            finished = [i for i, p in enumerate(per_run) if p[2].complete and i not in left_out]
+            if finished and all(p[2].prunes for p in per_run):
+                left_out |= {i for i in range(len(per_run)) if i not in finished}
+            drawn = [i for i in range(len(per_run)) if i not in left_out]
+            lengths = [len(per_run[i][0]) for i in drawn]
             if max(lengths, default=0) == 0:
                 continue
             # the paper rescales the pruning phase (its length varies run to run) to its mean
-            rescale = (all(p[2].prunes and p[2].complete for p in per_run)
+            rescale = (all(per_run[i][2].prunes and per_run[i][2].complete for i in drawn)
                        and len(set(lengths)) > 1 and min(lengths) > 0)
             length = int(round(np.mean(lengths))) if rescale else max(lengths)
             mx = np.full((len(members), length), np.nan)
             mn = np.full((len(members), length), np.nan)
-            for i, (ymax, ymean, _) in enumerate(per_run):
+            for i in drawn:
+                ymax, ymean, _ = per_run[i]
                 if rescale:
                     mx[i], mn[i] = _resample(ymax, length), _resample(ymean, length)
                 else:
                     mx[i, :len(ymax)], mn[i, :len(ymean)] = ymax, ymean
             spans.append(StageSpan(name=name, start=start, length=length, rescaled=rescale,
-                                   lengths=lengths))
+                                   lengths=lengths,
+                                   left_out=[members[i].label for i in sorted(left_out)]))
             cols_max.append(mx)
             cols_mean.append(mn)
             start += length
@@ -140,14 +152,14 @@ def plot_fitness(groups: list[CurveGroup], out_dir, figure=4):
             if s.start > 0:
                 ax.axvline(s.start, color="0.6", lw=0.8, ls="--")
             label = s.name + (" (×1/3)" if s.name == "lpd" else "")
-            if s.rescaled:
-                label += f"\n{min(s.lengths)}–{max(s.lengths)} → {s.length} gen"
             ax.text(s.start + s.length / 2, 1.0, label, transform=top, ha="center", va="bottom",
                     fontsize=8, color="0.3")
     n_runs = sum(len(g.runs) for g in groups)
     sd_note = "±1 sd across runs" if any(len(g.runs) > 1 for g in groups) else "one run: no sd band"
-    ax.set_xlabel("generation (pruning phase rescaled to its mean length)"
-                  if any(s.rescaled for g in groups for s in g.spans) else "generation")
+    rescaled = [s for g in groups for s in g.spans if s.rescaled]
+    ax.set_xlabel("generation (pruning phase rescaled to its mean length: "
+                  + "; ".join(f"{min(s.lengths)}–{max(s.lengths)} → {s.length}" for s in rescaled) + ")"
+                  if rescaled else "generation")
     ax.set_ylabel("fitness (m walked; LPD ×1/3)" if figure == 4 else "fitness (m walked)")
     ax.set_title(f"Figure {figure}: fitness over generations ({n_runs} run{'s' if n_runs != 1 else ''}, "
                  f"{sd_note})", pad=22)

@@ -151,6 +151,10 @@ def fitness_section(runs, out):
         spans = ", ".join(f"{s.name} {s.length}" + (f" (rescaled from {min(s.lengths)}–{max(s.lengths)})"
                                                     if s.rescaled else "") for s in g.spans)
         lines.append(f"- {len(g.runs)} run(s) {', '.join(g.runs)}: generations per stage {spans}.")
+        cut = next((s for s in g.spans if s.left_out), None)
+        if cut is not None:
+            lines.append(f"- left out from stage {cut.name} on (its pruning did not finish by the stop "
+                         f"rule while the others' did): {', '.join(cut.left_out)}.")
     lines.append(("- LPD fitness is scaled by 1/3 (three times the torque budget, Section 3.1); "
                   if figure == 4 else "- ") +
                  "bands: ±1 sd across runs of the generation's maximum and mean fitness.")

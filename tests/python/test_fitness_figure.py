@@ -45,3 +45,29 @@ def test_a_restarted_stage_shows_its_last_attempt():
     last = fitness_figure.last_attempt(rows.iloc[::-1])
     assert last["max_fitness"].tolist() == [5.0, 6.0, 7.0, 8.0]
     assert fitness_figure.last_attempt(rows.iloc[2:])["generation"].tolist() == [2, 3, 4, 5]
+
+
+def test_a_run_whose_pruning_did_not_finish_is_left_out_from_the_pruning_on(tmp_path):
+    import shutil
+    for name in ("seed_1", "seed_11"):
+        shutil.copytree(RUNS_PRUNED / name, tmp_path / name)
+    # a third run stopped by hand in its pruning phase: no pruning winner, no post-pruning
+    stopped = tmp_path / "seed_99"
+    shutil.copytree(RUNS_PRUNED / "seed_1", stopped)
+    for f in ("best_prune.yaml", "best_post_prune.yaml", "final_prune.csv", "final_post_prune.csv",
+              "tournament_prune.csv", "tournament_post_prune.csv"):
+        (stopped / f).unlink()
+    gen = pd.read_csv(stopped / "generations.csv")
+    gen = gen[gen["stage"] != "post_prune"]
+    gen.to_csv(stopped / "generations.csv", index=False)
+
+    runs = find_runs([tmp_path])
+    (g,) = fitness_figure.curve_groups(runs)
+    spans = {s.name: s for s in g.spans}
+    assert [s.left_out for s in g.spans] == [[], [], ["seed_99"], ["seed_99"]]
+    # the two finished prunings are rescaled as without the third run
+    assert spans["prune"].lengths == [60, 80] and spans["prune"].length == 70 and spans["prune"].rescaled
+    i = [r.label for r in runs].index("seed_99")
+    fil = spans["fil"]
+    assert np.all(np.isfinite(g.max_fitness[i, :fil.start + fil.length]))
+    assert np.all(np.isnan(g.max_fitness[i, spans["prune"].start:]))
