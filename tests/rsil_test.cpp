@@ -35,6 +35,18 @@ TEST(Rsil, ShippedPaperMaskIsTheThresholdAnalysisResult) {
             threshold_mask(table, L(), 0.80));
 }
 
+// configs/masks/lrwalk_rsil.yaml is the threshold analysis of lrwalk's own four pruned runs,
+// whose directories are committed: the file and the runs cannot drift apart.
+TEST(Rsil, ShippedOwnMaskIsTheThresholdAnalysisOfTheCommittedRuns) {
+  std::vector<control::ConnectionMask> masks;
+  for (const char* run : {"e14_prune/first_parent", "e14_prune/first_parent_seed2",
+                          "paper2d/seed3", "paper2d_both/seed4"})
+    masks.push_back(run_final_mask(kSource + "/docs/results/" + run));
+  const auto mask = threshold_mask(survival_frequencies(masks), L(), 0.80);
+  EXPECT_EQ(control::load_mask(kSource + "/configs/masks/lrwalk_rsil.yaml", L()), mask);
+  EXPECT_EQ(mask.count_nonlocal(L()), 14);
+}
+
 TEST(Rsil, FrequenciesOverRunsAndTheThresholdIsInclusive) {
   // 5 runs: one connection kept in 4 (80%), another in 3 (60%)
   std::vector<control::ConnectionMask> masks(5, control::ConnectionMask::lpd(L()));
