@@ -42,7 +42,8 @@ TEST(FallCause, NormalEndsAreNoneAndDivergenceIsDivergedWhateverCameBefore) {
   Script s;
   s.down = {true, false};
   s.run(0.3);
-  for (EndReason r : {EndReason::budget, EndReason::time_cap, EndReason::stalled})
+  for (EndReason r :
+       {EndReason::budget, EndReason::time_cap, EndReason::stalled, EndReason::work_budget})
     EXPECT_EQ(s.monitor.cause(r), FallCause::none);
   // a scuff just before: divergence is still named as such
   s.down = {true, true};

@@ -397,7 +397,7 @@ TEST(TrialEnd, TheWorkBudgetEndsATrialOnceItsPositiveWorkIsSpent) {
   ASSERT_GT(free[1].positive_work_J, 1000.0);
   c.work_budget_J = 1000.0;
   const auto capped = evaluate_on_terrains(g, c, 5, 2, 1);
-  EXPECT_EQ(capped[1].reason, EndReason::budget);
+  EXPECT_EQ(capped[1].reason, EndReason::work_budget);  // named apart from the torque budget
   EXPECT_FALSE(capped[1].fell);
   EXPECT_GE(capped[1].positive_work_J, 1000.0);
   EXPECT_LT(capped[1].positive_work_J, 1005.0);  // one 0.2 ms step does far less than 5 J

@@ -87,7 +87,7 @@ inline EndReason normal_end(const TrialAccounting& acc, double torque_budget_Nms
                             long long max_steps, StallMonitor& stall, double hip_x_m,
                             double work_budget_J = 0.0) {
   if (acc.torque_cost_Nms >= torque_budget_Nms) return EndReason::budget;
-  if (work_budget_J > 0.0 && acc.positive_work_J >= work_budget_J) return EndReason::budget;
+  if (work_budget_J > 0.0 && acc.positive_work_J >= work_budget_J) return EndReason::work_budget;
   if (k + 1 >= max_steps) return EndReason::time_cap;
   if (stall.after_step(hip_x_m)) return EndReason::stalled;
   return EndReason::none;

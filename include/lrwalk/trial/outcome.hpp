@@ -7,8 +7,8 @@
 
 namespace lrwalk::trial {
 
-/// Why a trial ended. flight ... diverged and torso_roll are falls; budget, time_cap and stalled
-/// are normal ends.
+/// Why a trial ended. flight ... diverged and torso_roll are falls; budget, time_cap, stalled,
+/// terrain_end and work_budget are normal ends.
 enum class EndReason {
   none,          ///< not ended (default value only)
   flight,        ///< no foot on the ground (Section 2.4: flight is not permitted)
@@ -21,6 +21,7 @@ enum class EndReason {
   stalled,       ///< no progress over stall.window
   torso_roll,    ///< 3D: |torso roll| beyond fall.max_torso_roll (toppling sideways)
   terrain_end,   ///< 3D: the hip came within kTerrainEndMargin_m of the heightfield's last column
+  work_budget,   ///< 2D: the actuators' positive work reached trial.work_budget (not the paper's)
 };
 constexpr auto enum_names(EndReason) {
   return std::array{std::pair{EndReason::none, "none"},
@@ -33,9 +34,10 @@ constexpr auto enum_names(EndReason) {
                     std::pair{EndReason::time_cap, "time_cap"},
                     std::pair{EndReason::stalled, "stalled"},
                     std::pair{EndReason::torso_roll, "torso_roll"},
-                    std::pair{EndReason::terrain_end, "terrain_end"}};
+                    std::pair{EndReason::terrain_end, "terrain_end"},
+                    std::pair{EndReason::work_budget, "work_budget"}};
 }
-inline constexpr int kNumEndReasons = 11;
+inline constexpr int kNumEndReasons = 12;
 /// True for the reasons that are falls.
 constexpr bool is_fall(EndReason r) {
   return r == EndReason::flight || r == EndReason::hip_low || r == EndReason::torso_angle ||
