@@ -90,6 +90,20 @@ TEST(ShippedConfigs, RsilIsThePipelinesLpdAndFilStagesOnTheReducedMask) {
   EXPECT_EQ(write_config(rsil), write_config(paper));
 }
 
+// A run directory's config.yaml names its bootstrap genotype as the run was started, from the
+// project root (docs/results/...); ctest runs this from the build directory, where that relative
+// path does not exist: it is found above the run directory, so `tournament`, `rsil-mask` and
+// `--resume` read a run from anywhere.
+TEST(ShippedConfigs, ARunDirectorysBootstrapFileIsFoundFromAnywhere) {
+  const std::string run = std::string(LRWALK_SOURCE_DIR) + "/docs/results/e14_prune/first_parent";
+  const auto c = load_experiment_config(run + "/config.yaml");
+  ASSERT_FALSE(c.stages.empty());
+  const std::filesystem::path found(c.stages[0].bootstrap_from);
+  EXPECT_TRUE(std::filesystem::equivalent(
+      found, std::string(LRWALK_SOURCE_DIR) + "/docs/results/paper2d/seed2/best_fil.yaml"))
+      << found;
+}
+
 TEST(ShippedConfigs, TrialConfigsLoadWithTheirBudgets) {
   EXPECT_EQ(trial::load_trial_config(kConfigs + "trial/paper2d_lpd.yaml").torque_budget_Nms, 3000);
   EXPECT_EQ(trial::load_trial_config(kConfigs + "trial/paper2d_fil.yaml").torque_budget_Nms, 1000);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <vector>
 
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/data_dir.hpp"
@@ -49,12 +50,21 @@ ExperimentConfig load_experiment_config(const std::string& path,
                        "a previous stage whose winner the population is centred on, or "
                        "bootstrap_from: GENOTYPE", "bootstrap");
     if (!st.bootstrap_from.empty()) {
-      // a relative path: from the working directory, else beside the config, else in the
-      // data directory (configs/genotypes/... from anywhere; core/data_dir.hpp)
+      // a relative path: from the working directory, else beside the config or in a directory
+      // above it (a run directory's config.yaml names the file as the run was started, from the
+      // project root: docs/results/R/config.yaml finds docs/... from anywhere), else in the data
+      // directory (configs/genotypes/... from anywhere; core/data_dir.hpp)
       namespace fs = std::filesystem;
       const fs::path given(st.bootstrap_from);
       if (given.is_relative() && !fs::exists(given)) {
-        for (const fs::path& base : {fs::path(path).parent_path(), data_dir()})
+        std::vector<fs::path> bases;
+        for (fs::path d = fs::absolute(fs::path(path)).parent_path(); !d.empty();
+             d = d.parent_path()) {
+          bases.push_back(d);
+          if (d == d.root_path()) break;
+        }
+        bases.push_back(data_dir());
+        for (const fs::path& base : bases)
           if (fs::exists(base / given)) {
             c.stages[s].bootstrap_from = (base / given).lexically_normal().string();
             break;
