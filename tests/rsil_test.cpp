@@ -37,7 +37,7 @@ TEST(Rsil, ShippedPaperMaskIsTheThresholdAnalysisResult) {
 
 // configs/masks/lrwalk_rsil.yaml is the threshold analysis of lrwalk's own four pruned runs,
 // whose directories are committed: the file and the runs cannot drift apart. (ctest runs it from
-// the build directory: a run directory is read from anywhere, whatever its config names.)
+// the build directory: a run directory is read from anywhere.)
 TEST(Rsil, ShippedOwnMaskIsTheThresholdAnalysisOfTheCommittedRuns) {
   std::vector<control::ConnectionMask> masks;
   for (const char* run : {"e14_prune/first_parent", "e14_prune/first_parent_seed2",

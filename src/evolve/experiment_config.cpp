@@ -57,12 +57,9 @@ ExperimentConfig load_experiment_config(const std::string& path,
       namespace fs = std::filesystem;
       const fs::path given(st.bootstrap_from);
       if (given.is_relative() && !fs::exists(given)) {
-        std::vector<fs::path> bases;
-        for (fs::path d = fs::absolute(fs::path(path)).parent_path(); !d.empty();
-             d = d.parent_path()) {
-          bases.push_back(d);
-          if (d == d.root_path()) break;
-        }
+        std::vector<fs::path> bases{fs::absolute(fs::path(path)).parent_path()};
+        while (bases.back() != bases.back().parent_path())  // up to the root
+          bases.push_back(bases.back().parent_path());
         bases.push_back(data_dir());
         for (const fs::path& base : bases)
           if (fs::exists(base / given)) {

@@ -6,6 +6,7 @@
 
 #include "lrwalk/control/genotype_io.hpp"
 #include "lrwalk/core/config.hpp"
+#include "lrwalk/evolve/experiment.hpp"
 #include "lrwalk/walker/walker.hpp"
 
 namespace lrwalk::evolve {
@@ -70,21 +71,8 @@ control::ConnectionMask run_final_mask(const std::string& run_dir, const std::st
   namespace fs = std::filesystem;
   std::string name = stage;
   if (name.empty()) {
-    // only the last stage's name: the run's whole config would also check that the files it
-    // names (bootstrap_from, relative to where the run was started) are there, which the mask
-    // does not need (run directories are read from anywhere)
-    const std::string path = (fs::path(run_dir) / "config.yaml").string();
-    const YamlDoc doc = load_yaml_file(path);
-    const YAML::Node stages = doc.root["stages"];
-    const YAML::Node last =
-        stages.IsDefined() && stages.IsSequence() && stages.size() > 0 ? stages[stages.size() - 1]
-                                                                        : YAML::Node();
-    if (!last.IsDefined() || !last.IsMap() || !last["name"].IsDefined() ||
-        !last["name"].IsScalar())
-      throw InputError(path, detail::node_line(stages.IsDefined() ? stages : doc.root), "stages",
-                       "a list of stages, the last with a name",
-                       stages.IsDefined() ? detail::node_text(stages) : "no key 'stages'");
-    name = last["name"].as<std::string>();
+    const auto cfg = load_experiment_config((fs::path(run_dir) / "config.yaml").string());
+    name = cfg.stages.back().name;
   }
   const fs::path best = fs::path(run_dir) / ("best_" + name + ".yaml");
   if (!fs::exists(best))
