@@ -65,10 +65,9 @@ void expect_same(const TrialOutcome& a, const TrialOutcome& b, const std::string
   EXPECT_EQ(trials_csv_row(0, 0, a), trials_csv_row(0, 0, b)) << where;
 }
 
-TEST(BatchTrial, EveryTrialGetsRunTrialsBitsOnEveryTargetAndLaneCount) {
-  TrialConfig cfg;
-  cfg.torque_budget_Nms = 600;  // short trials of very different lengths
-  cfg.time_cap_s = 4.0;
+// every trial of the random genotypes under cfg, batched on every target and lane count and from
+// two threads' shared queue, against run_trial one by one
+void expect_batched_trials_are_run_trials(const TrialConfig& cfg) {
   const model2d::Model2d model = model2d::make_model(cfg.model);
   const terrain::Terrain2dParams params = trial_terrain_params(cfg);
   const std::vector<control::Genotype> genotypes = random_genotypes(19);
@@ -105,6 +104,22 @@ TEST(BatchTrial, EveryTrialGetsRunTrialsBitsOnEveryTargetAndLaneCount) {
     for (std::size_t i = 0; i < out.size(); ++i)
       expect_same(expected[i], out[i], core::describe(t) + ", two shared queues, trial " + std::to_string(i));
   }
+}
+
+TEST(BatchTrial, EveryTrialGetsRunTrialsBitsOnEveryTargetAndLaneCount) {
+  TrialConfig cfg;
+  cfg.torque_budget_Nms = 600;  // short trials of very different lengths
+  cfg.time_cap_s = 4.0;
+  expect_batched_trials_are_run_trials(cfg);
+}
+
+// the limits' torques in the accounting (count_limit_torques) come from the lanes' own states
+TEST(BatchTrial, TrialsThatCountTheLimitTorquesGetRunTrialsBitsToo) {
+  TrialConfig cfg;
+  cfg.torque_budget_Nms = 600;
+  cfg.time_cap_s = 4.0;
+  cfg.count_limit_torques = true;
+  expect_batched_trials_are_run_trials(cfg);
 }
 
 TEST(BatchTrial, RunnerAndEvaluatorsGiveTheSameOutcomesWithSimdAutoAndOff) {

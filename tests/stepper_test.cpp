@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
 
 #include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/model2d/dynamics.hpp"
 #include "lrwalk/walker/walker.hpp"
 #include "lrwalk/trial/evaluate.hpp"
 
@@ -72,7 +74,9 @@ TEST(Trial2dStepper, OutsideTorquesAreAccountedAndAnEndedTrialStaysEnded) {
   // 10 N m for 1 N m s: the budget is spent after 0.1 s (500 steps of 0.2 ms), unless a fall
   // came first
   ASSERT_TRUE(stepper.ended());
-  if (end == EndReason::budget) EXPECT_EQ(steps, 500);
+  if (end == EndReason::budget) {
+    EXPECT_EQ(steps, 500);
+  }
   EXPECT_NEAR(stepper.torque_cost_Nms(), 10.0 * cfg.integrator.dt_s * static_cast<double>(steps),
               1e-9);
   const TrialOutcome before = stepper.outcome();
@@ -80,6 +84,55 @@ TEST(Trial2dStepper, OutsideTorquesAreAccountedAndAnEndedTrialStaysEnded) {
   EXPECT_EQ(stepper.advance(tau), stepper.reason());
   EXPECT_TRUE(same_bits(stepper.outcome().torque_cost_Nms, before.torque_cost_Nms));
   EXPECT_EQ(stepper.time_s(), before.sim_time_s);
+}
+
+// count_limit_torques: the accounting takes each step's actuator torques plus the limit torques
+// the dynamics applied in that step (evaluate_dynamics at the start-of-step state); the trajectory
+// is the one without it, and the accounts differ (the walker leans on its limits, mostly pushing
+// into them: the motor then delivers the difference, less than the actuator torque alone).
+TEST(Trial2dStepper, CountedLimitTorquesAreThoseTheDynamicsApplied) {
+  const auto g = walker::load_genotype(std::string(LRWALK_SOURCE_DIR) +
+                                        "/docs/results/paper_lpd_winner_seed1.yaml");
+  TrialConfig passive;
+  passive.torque_budget_Nms = 1e6;
+  passive.time_cap_s = 3.0;
+  TrialConfig counted = passive;
+  counted.count_limit_torques = true;
+  const Model2d model = make_model(passive.model);
+  const terrain::Profile ground = trial_terrain(trial_terrain_params(passive), 3, 1);
+  const control::LinearReactiveController controller(g);
+  const double dt = passive.integrator.dt_s;
+
+  Trial2dStepper stepper(model, ground, counted);
+  std::array<double, kNumNetworks2d> tau_net{};
+  double cost = 0.0, work = 0.0, limit_cost = 0.0;
+  while (stepper.begin_step()) {
+    controller.compute(stepper.time_s(), stepper.raw_sensors(), tau_net);
+    const Joint6 tau = joint_torques(tau_net, stepper.roles());
+    const State2d before = stepper.state();
+    DynamicsEval ev;
+    auto contacts = before.contacts;  // not committed: only the limit torques are read
+    evaluate_dynamics(model, &ground, before.q, before.qd, tau, contacts, false, {}, ev);
+    const EndReason end = stepper.advance(tau);
+    const Joint6 rate = (stepper.state().q - before.q).segment<kNumJoints>(kHipL) / dt;
+    for (int j = 0; j < kNumJoints; ++j) {
+      const double motor = tau[j] + ev.limit_torque_Nm[j];
+      cost += std::abs(motor) * dt;
+      work += std::max(0.0, motor * rate[j]) * dt;
+      limit_cost += std::abs(ev.limit_torque_Nm[j]) * dt;
+    }
+    if (end != EndReason::none) break;
+  }
+  const TrialOutcome got = stepper.outcome();
+  const TrialOutcome without = run_trial(model, controller, ground, passive);
+  EXPECT_EQ(got.reason, without.reason);
+  EXPECT_TRUE(same_bits(got.fitness_m, without.fitness_m));  // accounting only: same trajectory
+  EXPECT_NEAR(got.torque_cost_Nms, cost, 1e-9 * cost);
+  EXPECT_NEAR(got.positive_work_J, work, 1e-9 * work);
+  EXPECT_GT(limit_cost, 1.0);  // N m s: the limits did act
+  EXPECT_GT(std::abs(got.torque_cost_Nms - without.torque_cost_Nms), 1.0);
+  EXPECT_TRUE(same_bits(run_trial(model, controller, ground, counted).torque_cost_Nms,
+                        got.torque_cost_Nms));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "lrwalk/core/sincos.hpp"
 #include "lrwalk/model2d/integrator.hpp"
+#include "lrwalk/model2d/joint_limits.hpp"
 #include "lrwalk/model2d/kinematics.hpp"
 
 namespace lrwalk::trial {
@@ -121,7 +122,13 @@ EndReason Trial2dStepper::finish_step(StepStatus status) {
   // account: torque cost and positive work of the step's constant torques (Eq. 4, Section 3.3)
   const Joint6 rate =
       (s_.q.segment<kNumJoints>(kHipL) - q_before.segment<kNumJoints>(kHipL)) * inv_dt_;
-  acc_.add_step(tau, rate, dt_);
+  if (cfg_.count_limit_torques && cfg_.joint_limits) {
+    // the limits' torques of the step, as its dynamics applied them (start-of-step state)
+    const Joint6 motor = tau + joint_limit_torques(model_.params, q_before, qd_before_);
+    acc_.add_step(motor, rate, dt_);
+  } else {
+    acc_.add_step(tau, rate, dt_);
+  }
   const bool left_down = ev_.contacts[kHeelL].touching || ev_.contacts[kToeL].touching;
   const bool right_down = ev_.contacts[kHeelR].touching || ev_.contacts[kToeR].touching;
   gait_.add_step(t_before_, dt_, left_down, right_down, fc_.left_ankle_x_m, fc_.right_ankle_x_m);

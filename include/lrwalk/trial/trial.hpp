@@ -93,6 +93,10 @@ struct TrialConfig : TrialRules {
   /// inverse of C_mt (docs/REPRODUCTION.md, experiment E6)
   double work_budget_J = 0;
   bool joint_limits = true;          ///< the Table 2 soft limits
+  /// Count the soft limits' torques as the joint motors' own in the torque cost (Eq. 4), the
+  /// positive work and C_mt: the reading where the limits are PD controllers run by the motors
+  /// (Section 2.1). Off (the default): the limits are passive and free (docs/REPRODUCTION.md E25)
+  bool count_limit_torques = false;
   model2d::IntegratorConfig integrator;  ///< semi-implicit Euler, 0.2 ms, implicit damping
   FallConfig fall;
   StartConfig start;
@@ -103,6 +107,7 @@ struct TrialConfig : TrialRules {
     v("model", model);
     visit_rules(v, [&](V& w) { w("work_budget", work_budget_J, at_least(0, "J")); });
     v("joint_limits", joint_limits);
+    v("count_limit_torques", count_limit_torques);
     v("integrator", integrator);
     v("fall", fall);
     v("start", start);
