@@ -197,6 +197,34 @@ TEST(Experiment, AMemberOnSeveralTerrainsHasItsMeanDistanceAsFitness) {
   EXPECT_NE(out[0].fitness_m, out[12].fitness_m);
 }
 
+TEST(Experiment, SharedTerrainsPutEveryMemberOfAGenerationOnItsTerrains) {
+  const fs::path dir = fresh_dir("shared_terrain");
+  const ExperimentConfig cfg =
+      tiny_config({"stages[0].evaluation_terrains=2", "stages[0].shared_terrain=true"});
+  ASSERT_TRUE(run(cfg, dir, false, 2));
+  const CsvTable g = csv(dir / "generations.csv");
+  // generation 0 by hand: trial j of every member on terrain stream j
+  const auto pd = pd_lpd_population(L(), cfg.pd_population, 12, kSeed);
+  std::vector<trial::EvalTask> tasks(24);
+  for (std::size_t t = 0; t < 24; ++t)
+    tasks[t] = stage_task(cfg.stages[0], pd[t % 12], trial::TerrainKind::evolution, kSeed, 0,
+                          t / 12, Ground{});
+  std::vector<trial::TrialOutcome> out(24);
+  parallel::make_serial_evaluator(trial::make_trial2d_runner(cfg.trial))->evaluate(tasks, out);
+  std::vector<double> fit(12);
+  for (std::size_t i = 0; i < 12; ++i) fit[i] = (out[i].fitness_m + out[i + 12].fitness_m) / 2;
+  EXPECT_EQ(std::stod(g.rows[0][g.col("max_fitness")]), *std::max_element(fit.begin(), fit.end()));
+  EXPECT_EQ(std::stod(g.rows[0][g.col("mean_fitness")]), mean_sd(fit).mean);
+  // the two terrains of a generation differ, and the run differs from one on terrains of their own
+  bool terrains_differ = false;
+  for (std::size_t i = 0; i < 12; ++i) terrains_differ |= out[i].fitness_m != out[i + 12].fitness_m;
+  EXPECT_TRUE(terrains_differ);
+  const fs::path own = fresh_dir("own_terrains");
+  ASSERT_TRUE(run(tiny_config({"stages[0].evaluation_terrains=2"}), own, false, 2));
+  EXPECT_NE(csv(own / "generations.csv").rows[0][g.col("mean_fitness")],
+            g.rows[0][g.col("mean_fitness")]);
+}
+
 TEST(Experiment, A3dRunRefusesAStageWorkBudget) {
   const std::string cfg = std::string(LRWALK_SOURCE_DIR) + "/configs/paper3d/quick.yaml";
   try {

@@ -224,15 +224,17 @@ class RunSession {
     }
   }
 
-  // each member on fresh terrains of its own (stage.evaluation_terrains of them): trial j of
-  // member i is task i + j * population, on the terrain of stream index i + j * population
+  // each member on stage.evaluation_terrains fresh terrains: trial j of member i is task
+  // i + j * population, on the terrain of stream index i + j * population (a terrain of its own)
+  // or j (shared_terrain: the generation's j-th terrain, the same for every member)
   std::vector<TrialOutcome> evaluate_population(const StageConfig& st, int evolution_terrain) {
     const Ground ground{evolution_terrain, st.roughness_at(s_.stage_generation)};
     const std::size_t n = s_.population.size();
     std::vector<trial::EvalTask> tasks(n * static_cast<std::size_t>(st.evaluation_terrains));
     for (std::size_t t = 0; t < tasks.size(); ++t)
       tasks[t] = stage_task(st, s_.population[t % n], trial::TerrainKind::evolution, seed_,
-                            static_cast<std::uint64_t>(s_.generation), t, ground);
+                            static_cast<std::uint64_t>(s_.generation),
+                            st.shared_terrain ? t / n : t, ground);
     std::vector<TrialOutcome> out(tasks.size());
     ev_.evaluate(tasks, out);
     s_.evaluations += static_cast<long long>(tasks.size());

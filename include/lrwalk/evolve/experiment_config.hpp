@@ -121,6 +121,11 @@ struct StageConfig {
   /// Terrains each member walks per generation; its fitness is the mean distance (the paper: 1,
   /// "the terrain is randomly regenerated for each fitness evaluation"; docs/REPRODUCTION.md E19).
   int evaluation_terrains = 1;
+  /// Whether the members of a generation share its terrains: true, every member's j-th trial is
+  /// on the generation's j-th terrain (a reading of Section 2.7.3, where "each fitness
+  /// evaluation" is the generation's step 3, so one new terrain per generation); false (lrwalk's
+  /// reading), every trial on a terrain of its own (docs/REPRODUCTION.md E26).
+  bool shared_terrain = false;
   /// The roughness multiplier of stage generation g (0-based).
   double roughness_at(int g) const {
     if (!roughness) return 1.0;
@@ -145,6 +150,7 @@ struct StageConfig {
     v("roughness", roughness);
     v("restart", restart);
     v("evaluation_terrains", evaluation_terrains, between(1, 1000));
+    v("shared_terrain", shared_terrain);
   }
 };
 
