@@ -122,6 +122,16 @@ TEST(BatchTrial, TrialsThatCountTheLimitTorquesGetRunTrialsBitsToo) {
   expect_batched_trials_are_run_trials(cfg);
 }
 
+// the limits' damper on approach only (model.*_limit.damping) runs in the lanes as in the scalar step
+TEST(BatchTrial, TrialsWithApproachOnlyLimitDampingGetRunTrialsBitsToo) {
+  TrialConfig cfg;
+  cfg.torque_budget_Nms = 600;
+  cfg.time_cap_s = 4.0;
+  for (auto* lim : {&cfg.model.hip_limit, &cfg.model.knee_limit, &cfg.model.ankle_limit})
+    lim->damping = model2d::LimitDamping::approach;
+  expect_batched_trials_are_run_trials(cfg);
+}
+
 TEST(BatchTrial, RunnerAndEvaluatorsGiveTheSameOutcomesWithSimdAutoAndOff) {
   TrialConfig on;
   on.time_cap_s = 5.0;

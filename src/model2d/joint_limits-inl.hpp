@@ -18,12 +18,19 @@ using namespace lrwalk::core::HWY_NAMESPACE;  // NOLINT: the lane vocabulary
 
 /// Limit torque of one joint at angle phi and rate phid: a stiff PD torque beyond the range
 /// that only pushes back towards it (std::min(0, .) above the range, std::max(0, .) below).
+/// With LimitDamping::approach the damper sees only the rate into the limit (phid > 0 above
+/// the range, phid < 0 below), so the limit is a pure spring while the joint comes back.
 template <class T>
 T joint_limit_torque_t(const JointLimitParams& lim, T phi, T phid) {
   const auto above = phi > lim.max_rad, below = phi < lim.min_rad;
   if (!any_lane(above || below)) return T(0.0);
-  const T push_down = -lim.kp_Nm_per_rad * (phi - lim.max_rad) - lim.kd_Nms_per_rad * phid;
-  const T push_up = -lim.kp_Nm_per_rad * (phi - lim.min_rad) - lim.kd_Nms_per_rad * phid;
+  T rate_down = phid, rate_up = phid;  // the rates the damper resists, above and below
+  if (lim.damping == LimitDamping::approach) {
+    rate_down = select(phid > 0.0, phid, T(0.0));
+    rate_up = select(phid < 0.0, phid, T(0.0));
+  }
+  const T push_down = -lim.kp_Nm_per_rad * (phi - lim.max_rad) - lim.kd_Nms_per_rad * rate_down;
+  const T push_up = -lim.kp_Nm_per_rad * (phi - lim.min_rad) - lim.kd_Nms_per_rad * rate_up;
   const T down = select(push_down < 0.0, push_down, T(0.0));
   const T up = select(0.0 < push_up, push_up, T(0.0));
   return select(above, down, select(below, up, T(0.0)));

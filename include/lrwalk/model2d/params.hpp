@@ -57,18 +57,31 @@ struct FootParams {
   }
 };
 
+/// When a soft joint limit's damper acts (docs/MODEL2D.md, "Joint limits").
+enum class LimitDamping {
+  always,    ///< a PD law beyond the limit: the damper resists motion into and out of it
+  approach,  ///< the damper acts only while the joint moves further into the limit; on the way
+             ///< back the limit is a pure spring and returns what it stored
+};
+constexpr auto enum_names(LimitDamping) {
+  return std::array{std::pair{LimitDamping::always, "always"},
+                    std::pair{LimitDamping::approach, "approach"}};
+}
+
 /// A soft joint limit (Table 2): a PD torque acting only beyond [min, max], only pushing back.
 struct JointLimitParams {
   double min_rad;
   double max_rad;
   double kp_Nm_per_rad;
   double kd_Nms_per_rad;
+  LimitDamping damping = LimitDamping::always;
   template <class V>
   void visit(V& v) {
     v("min", min_rad, between(-std::numbers::pi, std::numbers::pi, "rad"));
     v("max", max_rad, between(-std::numbers::pi, std::numbers::pi, "rad"));
     v("kp", kp_Nm_per_rad, at_least(0, "N m/rad"));
     v("kd", kd_Nms_per_rad, at_least(0, "N m s/rad"));
+    v("damping", damping);
   }
 };
 
