@@ -116,13 +116,12 @@ TEST(Golden, ShippedPaper2dFilWalkers) {
   expect_shipped_2d("sil_seed3.yaml", cfg, sil3);
 }
 
-// lrwalk eval configs/genotypes/flame_lpd.yaml -c configs/trial/paper3d.yaml -n 3 --seed 5
-//   --set time_cap=8 --set terrain.length=60 [overrides] (the presets' 60 m terrains, on which
-//   these values were recorded before the trial config asked for 150 m)
-void expect_flame_bootstrap(const std::vector<std::string>& overrides, const Golden (&golden)[3]) {
-  const auto g = walker::load_genotype(kRoot + "/configs/genotypes/flame_lpd.yaml");
-  std::vector<std::string> sets{"time_cap=8", "terrain.length=60"};
-  sets.insert(sets.end(), overrides.begin(), overrides.end());
+// The first three trials of `lrwalk eval <genotype> -c configs/trial/paper3d.yaml -n 3 --seed 5
+// --set <sets>...`
+void expect_3d(const std::string& genotype, const std::vector<std::string>& sets,
+               const Golden (&golden)[3]) {
+  SCOPED_TRACE(genotype);
+  const auto g = walker::load_genotype(kRoot + "/" + genotype);
   auto cfg = trial3d::load_trial3d_config(kRoot + "/configs/trial/paper3d.yaml", sets);
   const auto runner = trial3d::make_trial3d_runner(cfg);
   runner->prepare_thread();
@@ -131,6 +130,15 @@ void expect_flame_bootstrap(const std::vector<std::string>& overrides, const Gol
                                0, 1.0, 2};
     expect_golden(runner->run(t), golden[i], i);
   }
+}
+
+// lrwalk eval configs/genotypes/flame_lpd.yaml -c configs/trial/paper3d.yaml -n 3 --seed 5
+//   --set time_cap=8 --set terrain.length=60 [overrides] (the presets' 60 m terrains, on which
+//   these values were recorded before the trial config asked for 150 m)
+void expect_flame_bootstrap(const std::vector<std::string>& overrides, const Golden (&golden)[3]) {
+  std::vector<std::string> sets{"time_cap=8", "terrain.length=60"};
+  sets.insert(sets.end(), overrides.begin(), overrides.end());
+  expect_3d("configs/genotypes/flame_lpd.yaml", sets, golden);
 }
 
 // the original path (ODE's heightfield collider, welded hip links, 5 ms flight grace)
@@ -150,31 +158,15 @@ TEST(Golden, FlameBootstrapOnSlightlyRoughTerrainFastPath) {
                           {13.76357085620862, 356.47020219930306, 8.000000000001005, trial::EndReason::time_cap}});
 }
 
-// lrwalk eval configs/genotypes/paper3d/<file> -c configs/trial/paper3d.yaml -n 3 --seed 5
-//   --set time_cap=6 [overrides]: the shipped 3D walkers (issue 13), their first 6 s
-void expect_shipped_3d(const std::string& file, const std::vector<std::string>& overrides,
-                       const Golden (&golden)[3]) {
-  SCOPED_TRACE(file);
-  const auto g = walker::load_genotype(kRoot + "/configs/genotypes/paper3d/" + file);
-  std::vector<std::string> sets{"time_cap=6"};
-  sets.insert(sets.end(), overrides.begin(), overrides.end());
-  auto cfg = trial3d::load_trial3d_config(kRoot + "/configs/trial/paper3d.yaml", sets);
-  const auto runner = trial3d::make_trial3d_runner(cfg);
-  runner->prepare_thread();
-  for (int i = 0; i < 3; ++i) {
-    const trial::EvalTask t{&g, {5, static_cast<std::uint64_t>(i), 0, 0}, cfg.torque_budget_Nms,
-                               0, 1.0, 2};
-    expect_golden(runner->run(t), golden[i], i);
-  }
-}
-
 // the SIL stage's tournament winner of docs/results/paper3d/seed1 (session 13)
 TEST(Golden, ShippedPaper3dSilWinner) {
   const Golden sil[] = {
       {12.190193520362275, 172.65098191276542, 6.000000000000338, trial::EndReason::time_cap},
       {12.190617652391243, 172.68614245072555, 6.000000000000338, trial::EndReason::time_cap},
       {12.229485949737272, 171.2185423074132, 6.000000000000338, trial::EndReason::time_cap}};
-  expect_shipped_3d("sil_best.yaml", {}, sil);
+  // lrwalk eval configs/genotypes/paper3d/sil_best.yaml -c configs/trial/paper3d.yaml -n 3
+  //   --seed 5 --set time_cap=6: its first 6 s
+  expect_3d("configs/genotypes/paper3d/sil_best.yaml", {"time_cap=6"}, sil);
 }
 
 }  // namespace

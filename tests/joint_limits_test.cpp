@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include "lrwalk/core/config.hpp"
 #include "lrwalk/core/error.hpp"
 #include "lrwalk/trial/trial.hpp"
 
