@@ -1,8 +1,11 @@
-// `lrwalk evolve` and `lrwalk tournament` through the binary (apps/cmd_evolve): the run
-// directory, refusing to overwrite it, exit code 2 with file and line, --resume's rules.
+// `lrwalk evolve`, `lrwalk tournament` and `lrwalk elite` through the binary (apps/cmd_evolve,
+// apps/cmd_elite): the run directory, refusing to overwrite it, exit code 2 with file and line,
+// --resume's rules, the elites of a run in progress.
 #include <gtest/gtest.h>
 
 #include "evolve_fixtures.hpp"
+#include "lrwalk/core/config.hpp"
+#include "lrwalk/evolve/run_directory.hpp"
 #include "lrwalk_binary.hpp"
 
 namespace lrwalk::evolve {
@@ -96,6 +99,44 @@ TEST(EvolveCli, BadOptionsAndOutputPathsAreExitCode2NamingThem) {
   }
 }
 
+
+TEST(EliteCli, WritesTheCheckpointsEliteOfAGenerationOfTheStageInProgress) {
+  const fs::path dir = stopped_in_fil("cli_elite");
+  const RunDirectory run(dir);
+  const ExperimentConfig cfg = run.load_config();
+  const RunState s = run.read_checkpoint(cfg, write_config(cfg), run.run_seed()).first;
+  ASSERT_FALSE(s.elites.empty());
+  const std::string checkpoint_before = read(dir / "checkpoint.yaml");
+
+  // the newest elite, to a file, byte for byte the checkpoint's genotype
+  const fs::path out = scratch() / "cli_elite_newest.yaml";
+  auto r = run_lrwalk("elite " + dir.string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read(out), text(s.elites.back()));
+  EXPECT_NE(r.output.find("generation " + std::to_string(s.elite_generation.back())),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stage 'fil'"), std::string::npos) << r.output;
+
+  // a named generation, to standard output
+  r = run_lrwalk("elite " + dir.string() + " --generation " + std::to_string(s.elite_generation.front()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(text(s.elites.front())), std::string::npos) << r.output;
+
+  // a generation the checkpoint does not keep names the ones it does; the run is untouched
+  r = run_lrwalk("elite " + dir.string() + " --generation 100000");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--generation"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(std::to_string(s.elite_generation.back())), std::string::npos) << r.output;
+  EXPECT_EQ(read(dir / "checkpoint.yaml"), checkpoint_before);
+
+  // a finished run points at its winners' files; a directory without a checkpoint says so
+  r = run_lrwalk("elite " + reference_run().string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("best_"), std::string::npos) << r.output;
+  r = run_lrwalk("elite " + scratch().string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("checkpoint.yaml"), std::string::npos) << r.output;
+}
 
 }  // namespace
 }  // namespace lrwalk::evolve
