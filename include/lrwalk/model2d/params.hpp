@@ -57,7 +57,7 @@ struct FootParams {
   }
 };
 
-/// When a soft joint limit's damper acts (docs/MODEL2D.md, "Joint limits").
+/// When a soft joint limit's damper acts (docs/MODEL2D.md, "Parameters").
 enum class LimitDamping {
   always,    ///< a PD law beyond the limit: the damper resists motion into and out of it
   approach,  ///< the damper acts only while the joint moves further into the limit; on the way
