@@ -52,11 +52,13 @@ int run_elite(const EliteArgs& a) {
     i = k;
   }
   const std::string text = control::genotype_to_yaml(s.elites[i]);
+  // elite_fitness has every generation of the stage, elites only the last tournament.elites
+  const long long stage_generation = s.elite_generation[i] - (s.generation - s.stage_generation);
   char what[256];
   std::snprintf(what, sizeof what,
                 "elite of generation %lld (stage '%s', generation %lld of the stage), fitness %.2f m",
-                s.elite_generation[i], stage.c_str(),
-                s.elite_generation[i] - (s.generation - s.stage_generation), s.elite_fitness[i]);
+                s.elite_generation[i], stage.c_str(), stage_generation,
+                s.elite_fitness[static_cast<std::size_t>(stage_generation)]);
   if (a.out.empty()) {
     std::cout << text;
     std::cerr << "lrwalk elite: " << what << "\n";

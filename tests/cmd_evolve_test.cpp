@@ -101,11 +101,13 @@ TEST(EvolveCli, BadOptionsAndOutputPathsAreExitCode2NamingThem) {
 
 
 TEST(EliteCli, WritesTheCheckpointsEliteOfAGenerationOfTheStageInProgress) {
-  const fs::path dir = stopped_in_fil("cli_elite");
+  // the pruning stage keeps 2 elites and has run 3 generations
+  const fs::path dir = stopped_run("prune", 2, "cli_elite");
   const RunDirectory run(dir);
   const ExperimentConfig cfg = run.load_config();
   const RunState s = run.read_checkpoint(cfg, write_config(cfg), run.run_seed()).first;
   ASSERT_FALSE(s.elites.empty());
+  ASSERT_GT(s.elite_fitness.size(), s.elites.size());
   const std::string checkpoint_before = read(dir / "checkpoint.yaml");
 
   // the newest elite, to a file, byte for byte the checkpoint's genotype
@@ -115,7 +117,14 @@ TEST(EliteCli, WritesTheCheckpointsEliteOfAGenerationOfTheStageInProgress) {
   EXPECT_EQ(read(out), text(s.elites.back()));
   EXPECT_NE(r.output.find("generation " + std::to_string(s.elite_generation.back())),
             std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("stage 'fil'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stage 'prune'"), std::string::npos) << r.output;
+  // its fitness is the generation's best in generations.csv
+  const auto rows = lines(dir / "generations.csv");
+  const auto f = fields(rows.back());
+  ASSERT_EQ(std::stoll(f[0]), s.elite_generation.back());
+  char fitness[64];
+  std::snprintf(fitness, sizeof fitness, "fitness %.2f m", std::stod(f[3]));
+  EXPECT_NE(r.output.find(fitness), std::string::npos) << r.output << "\n" << rows.back();
 
   // a named generation, to standard output
   r = run_lrwalk("elite " + dir.string() + " --generation " + std::to_string(s.elite_generation.front()));
