@@ -25,7 +25,7 @@ import yaml
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 LRWALK = os.environ.get("LRWALK", str(ROOT / "build" / "lrwalk"))
 FIELDS = ["generation", "stage_generation", "elite_fitness_m", "scale", "terrain", "trials",
-          "falls_pct", "mean_fitness_m", "cmt_walking", "speed_walking_mps", "trips", "flights"]
+          "falls_pct", "mean_fitness_m", "cmt_walking", "speed_walking_mps", "trips", "flights", "scuffs_per_stance"]
 
 
 def summarise(csv_path: pathlib.Path) -> dict:
@@ -40,6 +40,8 @@ def summarise(csv_path: pathlib.Path) -> dict:
         "speed_walking_mps": mean([float(r["speed_mps"]) for r in walking]),
         "trips": sum(r["fall_cause"] == "trip" for r in rows),
         "flights": sum(r["fall_cause"] in ("flight", "running_flight", "rebound") for r in rows),
+        "scuffs_per_stance": sum(int(r["swing_scuffs"]) for r in rows)
+        / max(1, sum(int(r["stance_phases"]) for r in rows)),
     }
 
 
