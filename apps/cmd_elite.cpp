@@ -1,15 +1,14 @@
 // lrwalk elite RUN_DIR [--generation G] [--out FILE]
 // The best walker of a run that is still going: the elite of one of the current stage's recent
-// generations, read from the run's checkpoint, written as a genotype file that `lrwalk eval`
-// takes. A finished stage's winner is its best_<stage>.yaml; this is for looking at a stage
-// before its tournament (e.g. a curriculum hundreds of generations from its end).
-#include <algorithm>
+// generations, read from the run's checkpoint (evolve::RunDirectory::current_elites), written as
+// a genotype file that `lrwalk eval` takes. A finished stage's winner is its best_<stage>.yaml;
+// this is for looking at a stage before its tournament (e.g. a curriculum hundreds of
+// generations from its end).
 #include <cstdio>
 #include <iostream>
 
 #include "commands.hpp"
 #include "lrwalk/control/genotype_io.hpp"
-#include "lrwalk/core/config.hpp"
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/evolve/run_directory.hpp"
 
@@ -24,41 +23,25 @@ struct EliteArgs {
 
 int run_elite(const EliteArgs& a) {
   if (!a.out.empty()) check_output_file(a.out, "--out");
-  const evolve::RunDirectory dir(a.run_dir);
-  if (!dir.has_checkpoint())
-    throw InputError(a.run_dir + ": no checkpoint.yaml here (not a run directory of lrwalk evolve, "
-                                 "or stopped before its first checkpoint)");
-  const evolve::ExperimentConfig cfg = dir.load_config();
-  const evolve::RunState s = dir.read_checkpoint(cfg, write_config(cfg), dir.run_seed()).first;
-  const int stages = static_cast<int>(cfg.stages.size());
-  if (s.stage >= stages || s.elites.empty()) {
-    const std::string last = cfg.stages[static_cast<std::size_t>(std::min(s.stage, stages - 1))].name;
-    throw InputError(a.run_dir + ": " +
-                     (s.stage >= stages ? "the run is complete" : "stage '" + last + "' has no elites yet") +
-                     "; a finished stage's winner is its best_<stage>.yaml, its tournament "
-                     "candidates elites_<stage>.yaml (e.g. " + a.run_dir + "/best_" + last + ".yaml)");
-  }
-  const std::string& stage = cfg.stages[static_cast<std::size_t>(s.stage)].name;
-  std::size_t i = s.elites.size() - 1;
+  const evolve::CurrentElites current = evolve::RunDirectory(a.run_dir).current_elites();
+  const auto& elites = current.elites;
+  const evolve::StageElite* e = &elites.back();
   if (a.generation >= 0) {
-    std::size_t k = 0;
-    while (k < s.elite_generation.size() && s.elite_generation[k] != a.generation) ++k;
-    if (k == s.elite_generation.size())
+    e = nullptr;
+    for (const auto& x : elites)
+      if (x.generation == a.generation) e = &x;
+    if (!e)
       throw InputError("--generation", 0, "",
-                       "a run generation whose elite the checkpoint keeps (stage '" + stage +
-                           "': " + std::to_string(s.elite_generation.front()) + " to " +
-                           std::to_string(s.elite_generation.back()) + ")",
+                       "a run generation whose elite the checkpoint keeps (stage '" + current.stage +
+                           "': " + std::to_string(elites.front().generation) + " to " +
+                           std::to_string(elites.back().generation) + ")",
                        std::to_string(a.generation));
-    i = k;
   }
-  const std::string text = control::genotype_to_yaml(s.elites[i]);
-  // elite_fitness has every generation of the stage, elites only the last tournament.elites
-  const long long stage_generation = s.elite_generation[i] - (s.generation - s.stage_generation);
+  const std::string text = control::genotype_to_yaml(e->genotype);
   char what[256];
   std::snprintf(what, sizeof what,
-                "elite of generation %lld (stage '%s', generation %lld of the stage), fitness %.2f m",
-                s.elite_generation[i], stage.c_str(), stage_generation,
-                s.elite_fitness[static_cast<std::size_t>(stage_generation)]);
+                "elite of generation %lld (stage '%s', generation %d of the stage), fitness %.2f m",
+                e->generation, current.stage.c_str(), e->stage_generation, e->fitness_m);
   if (a.out.empty()) {
     std::cout << text;
     std::cerr << "lrwalk elite: " << what << "\n";

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Iterable, Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import numpy.typing as npt
@@ -37,6 +37,8 @@ __all__ = [
     "END_REASONS",
     "FALL_CAUSES",
     "FALL_REASONS",
+    "Elite",
+    "current_elites",
     "evaluate",
     "evaluate_keys",
     "simulate",
@@ -234,3 +236,29 @@ def simulate(
         genotype, int(seed), int(trial), _config_path(config), _overrides(overrides), int(every)
     )
     return _outcomes(columns, (1,))[0], dict(kinematics)
+
+
+class Elite(NamedTuple):
+    """One generation's elite of the stage a run is in (see current_elites)."""
+
+    generation: int  #: over the whole run, as in generations.csv
+    stage: str
+    stage_generation: int
+    fitness_m: float  #: its fitness in that generation, m
+    genotype: Genotype
+
+
+def current_elites(run_dir: PathLike) -> list[Elite]:
+    """The elites a running (or stopped) ``lrwalk evolve`` run's checkpoint keeps.
+
+    Those of the current stage's last ``tournament.elites`` generations, oldest first: what
+    ``lrwalk elite RUN_DIR --generation G`` writes, read by the same C++ code (the checkpoint is
+    checked as for ``--resume``, and may be read while the run goes on). A finished stage's winner
+    is ``best_<stage>.yaml`` (``Genotype.load``).
+
+    Raises:
+        InputError: no checkpoint, a complete run, a stage without elites yet, or a checkpoint
+            that does not belong to the run's config.
+    """
+    stage, rows = _core.current_elites(os.fspath(run_dir))
+    return [Elite(int(g), stage, int(sg), float(f), genotype) for g, sg, f, genotype in rows]

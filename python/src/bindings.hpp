@@ -19,6 +19,7 @@ void bind_genotype(nb::module_& m);
 void bind_evaluate(nb::module_& m);
 void bind_simulate(nb::module_& m);
 void bind_planar7(nb::module_& m);
+void bind_run(nb::module_& m);
 
 /// A numpy array that owns the vector's data (moved in), with the given shape.
 template <class T>

@@ -253,6 +253,36 @@ std::uint64_t RunDirectory::run_seed() const {
                    "'" + first + "'");
 }
 
+CurrentElites RunDirectory::current_elites() const {
+  const std::string dir = dir_.string();
+  if (!has_checkpoint())
+    throw InputError(dir + ": no " + kCheckpoint + " here (not a run directory of lrwalk evolve, "
+                           "or stopped before its first checkpoint)");
+  const ExperimentConfig cfg = load_config();
+  const RunState s = read_checkpoint(cfg, write_config(cfg), run_seed()).first;
+  const int stages = static_cast<int>(cfg.stages.size());
+  const std::string& name = cfg.stages[static_cast<std::size_t>(std::min(s.stage, stages - 1))].name;
+  if (s.stage >= stages || s.elites.empty())
+    throw InputError(dir + ": " +
+                     (s.stage >= stages ? "the run is complete" : "stage '" + name + "' has no elites yet") +
+                     "; a finished stage's winner is its best_<stage>.yaml, its tournament "
+                     "candidates elites_<stage>.yaml (e.g. " + (dir_ / ("best_" + name + ".yaml")).string() + ")");
+  CurrentElites out{name, {}};
+  // elite_fitness has every generation of the stage, elites only the last tournament.elites
+  const long long stage_start = s.generation - s.stage_generation;
+  for (std::size_t i = 0; i < s.elites.size(); ++i) {
+    const long long g = s.elite_generation[i];
+    const auto sg = static_cast<std::size_t>(g - stage_start);
+    if (g < stage_start || sg >= s.elite_fitness.size())
+      throw InputError(file(kCheckpoint).string(), 0, "elite_generation",
+                       "generations of the current stage (" + std::to_string(stage_start) + " to " +
+                           std::to_string(s.generation - 1) + ")",
+                       std::to_string(g));
+    out.elites.push_back({g, static_cast<int>(sg), s.elite_fitness[sg], s.elites[i]});
+  }
+  return out;
+}
+
 std::pair<RunState, ConfigHashes> RunDirectory::read_checkpoint(
     const ExperimentConfig& cfg, const std::string& config_text, std::uint64_t seed) const {
   ConfigHashes hashes{hex(fnv1a(config_text)), ""};

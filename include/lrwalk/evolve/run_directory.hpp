@@ -52,6 +52,21 @@ struct Elites {
   std::vector<long long> generations;
 };
 
+/// One generation's elite of the stage a run is in (from its checkpoint).
+struct StageElite {
+  long long generation = 0;    ///< over the whole run, as in generations.csv
+  int stage_generation = 0;
+  double fitness_m = 0;        ///< its fitness in that generation
+  control::Genotype genotype;
+};
+
+/// The elites a checkpoint keeps: those of the current stage's last tournament.elites
+/// generations, oldest first.
+struct CurrentElites {
+  std::string stage;
+  std::vector<StageElite> elites;
+};
+
 class RunDirectory {
  public:
   explicit RunDirectory(std::filesystem::path dir) : dir_(std::move(dir)) {}
@@ -91,6 +106,11 @@ class RunDirectory {
   /// checked: n rows of the run seed's trials.
   std::vector<trial::TrialOutcome> read_final(const std::string& stage, int n,
                                               std::uint64_t seed) const;
+  /// The current stage's elites of a run stopped or still going (the checkpoint is replaced
+  /// whole, so it may be read while the run writes it), checked as for a resume. Throws
+  /// InputError when there is no checkpoint, when the run is complete, or when its stage has no
+  /// elites yet, naming the files that hold a finished stage's winner.
+  CurrentElites current_elites() const;
   /// "the last checkpoint is ...; resume with ..." for a message after a fault.
   std::string checkpoint_hint(const ExperimentConfig& cfg) const;
 
