@@ -1,47 +1,46 @@
 #!/usr/bin/env python3
 """Follow a roughness curriculum while it runs: every EVERY generations, evaluate the stage's
-newest elite (`lrwalk elite`) on held-out terrains, at the roughness the stage has reached and on
-the tournament's terrain, and append a row to a CSV (docs/REPRODUCTION.md, the 3D curriculum).
-The run's own files are only read. Stops when the stage is over (or with Ctrl-C); started again
-it goes on after the last generation in the CSV.
+newest elite (`lrwalk.current_elites`, what `lrwalk elite` writes) on held-out terrains, at the
+roughness the stage has reached and on the tournament's terrain, and append a row to a CSV
+(docs/RESULTS.md, the 3D curriculum). The run's own files are only read. Stops when the stage is
+over (or with Ctrl-C); started again it goes on after the last generation in the CSV.
 
-    scripts/dev/curriculum_probe.py docs/results/paper3d/seed1 --out docs/results/paper3d/seed1_probe.csv
+    .venv/bin/python scripts/dev/curriculum_probe.py docs/results/paper3d/seed1 \\
+        --out docs/results/paper3d/seed1_probe.csv
 
 Each probe costs 2 x TERRAINS trials on one thread (20 terrains: ~1 % of a population-150
 generation's trials every 25 generations).
 """
 import argparse
 import csv
-import os
 import pathlib
 import re
-import subprocess
-import sys
 import tempfile
 import time
 
+import numpy as np
 import yaml
 
+import lrwalk
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-LRWALK = os.environ.get("LRWALK", str(ROOT / "build" / "lrwalk"))
 FIELDS = ["generation", "stage_generation", "elite_fitness_m", "scale", "terrain", "trials",
-          "falls_pct", "mean_fitness_m", "cmt_walking", "speed_walking_mps", "trips", "flights", "scuffs_per_stance"]
+          "falls_pct", "mean_fitness_m", "cmt_walking", "speed_walking_mps", "trips", "flights",
+          "scuffs_per_stance"]
 
 
-def summarise(csv_path: pathlib.Path) -> dict:
-    rows = list(csv.DictReader(open(csv_path)))
-    walking = [r for r in rows if r["fell"] == "0"]
-    mean = lambda xs: sum(xs) / len(xs) if xs else float("nan")  # noqa: E731
+def summarise(r: np.ndarray) -> dict:
+    walking = r[~r["fell"]]
+    mean = lambda xs: float(np.mean(xs)) if len(xs) else float("nan")  # noqa: E731
     return {
-        "trials": len(rows),
-        "falls_pct": 100.0 * (len(rows) - len(walking)) / len(rows),
-        "mean_fitness_m": mean([float(r["fitness_m"]) for r in rows]),
-        "cmt_walking": mean([float(r["cmt"]) for r in walking]),
-        "speed_walking_mps": mean([float(r["speed_mps"]) for r in walking]),
-        "trips": sum(r["fall_cause"] == "trip" for r in rows),
-        "flights": sum(r["fall_cause"] in ("flight", "running_flight", "rebound") for r in rows),
-        "scuffs_per_stance": sum(int(r["swing_scuffs"]) for r in rows)
-        / max(1, sum(int(r["stance_phases"]) for r in rows)),
+        "trials": len(r),
+        "falls_pct": 100.0 * float(np.mean(r["fell"])),
+        "mean_fitness_m": mean(r["fitness_m"]),
+        "cmt_walking": mean(walking["cmt"]),
+        "speed_walking_mps": mean(walking["speed_mps"]),
+        "trips": int(np.sum(r["fall_cause"] == "trip")),
+        "flights": int(np.sum(np.isin(r["fall_cause"], ["flight", "running_flight", "rebound"]))),
+        "scuffs_per_stance": float(np.sum(r["swing_scuffs"])) / max(1, int(np.sum(r["stance_phases"]))),
     }
 
 
@@ -57,49 +56,37 @@ def main() -> None:
     a = ap.parse_args()
 
     cfg = yaml.safe_load(open(a.run / "config.yaml"))
-    done = set()
+    last = None
     if a.out.exists():
-        done = {int(r["generation"]) for r in csv.DictReader(open(a.out))}
+        last = max((int(r["generation"]) for r in csv.DictReader(open(a.out))), default=None)
     else:
         with open(a.out, "w", newline="") as f:
             csv.writer(f).writerow(FIELDS)
     base_preset = (ROOT / "terrain" / (cfg["trial3d"]["terrain"]["preset"] + ".yaml")).read_text()
-    work = pathlib.Path(tempfile.mkdtemp(prefix="probe_"))
-    last = max(done) if done else None
-    stage_name = None
+    preset = pathlib.Path(tempfile.mkdtemp(prefix="probe_")) / "current.yaml"
+    stage = None
     while True:
-        g = work / "elite.yaml"
-        r = subprocess.run([LRWALK, "elite", str(a.run), "--out", str(g)], capture_output=True, text=True)
-        m = re.search(r"generation (\d+) \(stage '(\w+)', generation (\d+) of the stage\), fitness ([\d.]+)",
-                      r.stdout)
-        if r.returncode != 0 or not m:
-            print(r.stdout + r.stderr, file=sys.stderr)
+        e = lrwalk.current_elites(a.run)[-1]
+        if stage is None:
+            stage = e.stage
+        elif e.stage != stage:
             return
-        gen, stage, sgen, fit = int(m[1]), m[2], int(m[3]), float(m[4])
-        if stage_name is None:
-            stage_name = stage
-        elif stage != stage_name:
-            return
-        st = next(s for s in cfg["stages"] if s["name"] == stage)
-        rough = st.get("roughness") or {"from": 1, "to": 1}
-        G = st["generations"]
-        scale = rough["from"] + (rough["to"] - rough["from"]) * sgen / (G - 1)
-        if last is None or gen >= last + a.every:
-            preset = work / "current.yaml"
+        if last is None or e.generation >= last + a.every:
+            st = next(s for s in cfg["stages"] if s["name"] == e.stage)
+            rough = st.get("roughness") or {"from": 1, "to": 1}
+            scale = rough["from"] + (rough["to"] - rough["from"]) * e.stage_generation / (st["generations"] - 1)
             preset.write_text(re.sub(r"^scale: .*$", f"scale: {scale!r}", base_preset, flags=re.M))
-            tour = st.get("tournament", {}).get("terrain") or ""
+            tour = (st.get("tournament") or {}).get("terrain") or ""
             probes = [("current", str(preset), scale)] + ([(tour, tour, "")] if tour else [])
             for name, terrain, s in probes:
-                out = work / f"{name}.csv"
-                subprocess.run([LRWALK, "eval", str(g), "-c", a.trial_config, "--terrains", str(a.terrains),
-                                "--seed", str(a.seed), "--set", f"terrain.preset={terrain}", "-j", "1",
-                                "-o", str(out)], check=True, capture_output=True)
-                row = {"generation": gen, "stage_generation": sgen, "elite_fitness_m": fit,
-                       "scale": s, "terrain": name, **summarise(out)}
+                r = lrwalk.evaluate(e.genotype, seeds=[a.seed], terrains=a.terrains, config=a.trial_config,
+                                    overrides=[f"terrain.preset={terrain}"], threads=1)[0, 0]
+                row = {"generation": e.generation, "stage_generation": e.stage_generation,
+                       "elite_fitness_m": e.fitness_m, "scale": s, "terrain": name, **summarise(r)}
                 with open(a.out, "a", newline="") as f:
                     csv.DictWriter(f, FIELDS).writerow(row)
                 print(row, flush=True)
-            last = gen
+            last = e.generation
         time.sleep(a.poll)
 
 
