@@ -4,6 +4,7 @@
 // a genotype file that `lrwalk eval` takes. A finished stage's winner is its best_<stage>.yaml;
 // this is for looking at a stage before its tournament (e.g. a curriculum hundreds of
 // generations from its end).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -25,12 +26,11 @@ int run_elite(const EliteArgs& a) {
   if (!a.out.empty()) check_output_file(a.out, "--out");
   const evolve::CurrentElites current = evolve::RunDirectory(a.run_dir).current_elites();
   const auto& elites = current.elites;
-  const evolve::StageElite* e = &elites.back();
+  auto e = elites.end() - 1;
   if (a.generation >= 0) {
-    e = nullptr;
-    for (const auto& x : elites)
-      if (x.generation == a.generation) e = &x;
-    if (!e)
+    e = std::find_if(elites.begin(), elites.end(),
+                     [&](const evolve::StageElite& x) { return x.generation == a.generation; });
+    if (e == elites.end())
       throw InputError("--generation", 0, "",
                        "a run generation whose elite the checkpoint keeps (stage '" + current.stage +
                            "': " + std::to_string(elites.front().generation) + " to " +
@@ -40,8 +40,10 @@ int run_elite(const EliteArgs& a) {
   const std::string text = control::genotype_to_yaml(e->genotype);
   char what[256];
   std::snprintf(what, sizeof what,
-                "elite of generation %lld (stage '%s', generation %d of the stage), fitness %.2f m",
-                e->generation, current.stage.c_str(), e->stage_generation, e->fitness_m);
+                "elite of generation %lld (stage '%s', generation %d of the stage, roughness "
+                "%.4gx), fitness %.2f m",
+                e->generation, current.stage.c_str(), e->stage_generation, e->roughness,
+                e->fitness_m);
   if (a.out.empty()) {
     std::cout << text;
     std::cerr << "lrwalk elite: " << what << "\n";

@@ -118,6 +118,7 @@ TEST(EliteCli, WritesTheCheckpointsEliteOfAGenerationOfTheStageInProgress) {
   EXPECT_NE(r.output.find("generation " + std::to_string(s.elite_generation.back())),
             std::string::npos) << r.output;
   EXPECT_NE(r.output.find("stage 'prune'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("roughness 1x"), std::string::npos) << r.output;
   // its fitness is the generation's best in generations.csv
   const auto rows = lines(dir / "generations.csv");
   const auto f = fields(rows.back());

@@ -245,6 +245,7 @@ class Elite(NamedTuple):
     stage: str
     stage_generation: int
     fitness_m: float  #: its fitness in that generation, m
+    roughness: float  #: the terrain-height multiplier of that generation (a curriculum's ramp; else 1)
     genotype: Genotype
 
 
@@ -261,4 +262,4 @@ def current_elites(run_dir: PathLike) -> list[Elite]:
             that does not belong to the run's config.
     """
     stage, rows = _core.current_elites(os.fspath(run_dir))
-    return [Elite(int(g), stage, int(sg), float(f), genotype) for g, sg, f, genotype in rows]
+    return [Elite(int(g), stage, int(sg), float(f), float(r), genotype) for g, sg, f, r, genotype in rows]

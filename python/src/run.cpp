@@ -20,13 +20,13 @@ void bind_run(nb::module_& m) {
       "current_elites",
       [](const std::filesystem::path& run_dir) {
         const evolve::CurrentElites c = evolve::RunDirectory(run_dir).current_elites();
-        std::vector<std::tuple<long long, int, double, control::Genotype>> rows;
+        std::vector<std::tuple<long long, int, double, double, control::Genotype>> rows;
         for (const auto& e : c.elites)
-          rows.emplace_back(e.generation, e.stage_generation, e.fitness_m, e.genotype);
+          rows.emplace_back(e.generation, e.stage_generation, e.fitness_m, e.roughness, e.genotype);
         return std::make_tuple(c.stage, rows);
       },
       nb::arg("run_dir"),
-      "(stage, [(generation, stage_generation, fitness_m, genotype), ...]): the elites the "
+      "(stage, [(generation, stage_generation, fitness_m, roughness, genotype), ...]): the elites the "
       "checkpoint of a run keeps, those of the current stage's last tournament.elites "
       "generations, oldest first. Raises InputError without a checkpoint, for a complete run, "
       "or before the stage's first elite.");

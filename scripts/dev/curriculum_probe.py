@@ -73,11 +73,10 @@ def main() -> None:
             return
         if last is None or e.generation >= last + a.every:
             st = next(s for s in cfg["stages"] if s["name"] == e.stage)
-            rough = st.get("roughness") or {"from": 1, "to": 1}
-            scale = rough["from"] + (rough["to"] - rough["from"]) * e.stage_generation / (st["generations"] - 1)
-            preset.write_text(re.sub(r"^scale: .*$", f"scale: {scale!r}", base_preset, flags=re.M))
+            # the ramp's roughness as the preset's own height multiplier
+            preset.write_text(re.sub(r"^scale: .*$", f"scale: {e.roughness!r}", base_preset, flags=re.M))
             tour = (st.get("tournament") or {}).get("terrain") or ""
-            probes = [("current", str(preset), scale)] + ([(tour, tour, "")] if tour else [])
+            probes = [("current", str(preset), e.roughness)] + ([(tour, tour, "")] if tour else [])
             for name, terrain, s in probes:
                 r = lrwalk.evaluate(e.genotype, seeds=[a.seed], terrains=a.terrains, config=a.trial_config,
                                     overrides=[f"terrain.preset={terrain}"], threads=1)[0, 0]

@@ -267,6 +267,7 @@ CurrentElites RunDirectory::current_elites() const {
                      (s.stage >= stages ? "the run is complete" : "stage '" + name + "' has no elites yet") +
                      "; a finished stage's winner is its best_<stage>.yaml, its tournament "
                      "candidates elites_<stage>.yaml (e.g. " + (dir_ / ("best_" + name + ".yaml")).string() + ")");
+  const StageConfig& st = cfg.stages[static_cast<std::size_t>(s.stage)];
   CurrentElites out{name, {}};
   // elite_fitness has every generation of the stage, elites only the last tournament.elites
   const long long stage_start = s.generation - s.stage_generation;
@@ -278,7 +279,8 @@ CurrentElites RunDirectory::current_elites() const {
                        "generations of the current stage (" + std::to_string(stage_start) + " to " +
                            std::to_string(s.generation - 1) + ")",
                        std::to_string(g));
-    out.elites.push_back({g, static_cast<int>(sg), s.elite_fitness[sg], s.elites[i]});
+    out.elites.push_back({g, static_cast<int>(sg), s.elite_fitness[sg],
+                          st.roughness_at(static_cast<int>(sg)), s.elites[i]});
   }
   return out;
 }

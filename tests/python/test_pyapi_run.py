@@ -19,6 +19,7 @@ def test_the_elites_are_the_checkpoints_and_match_generations_csv(lrwalk_binary)
     elites = lrwalk.current_elites(IN_PROGRESS)
     assert len(elites) == 50  # the stage's tournament.elites
     assert {e.stage for e in elites} == {"prune"}
+    assert {e.roughness for e in elites} == {1.0}  # no roughness ramp in this stage
     gens = [e.generation for e in elites]
     assert gens == list(range(gens[0], gens[0] + len(gens)))
     assert all(e.generation - e.stage_generation == elites[0].generation - elites[0].stage_generation

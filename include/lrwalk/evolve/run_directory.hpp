@@ -57,6 +57,7 @@ struct StageElite {
   long long generation = 0;    ///< over the whole run, as in generations.csv
   int stage_generation = 0;
   double fitness_m = 0;        ///< its fitness in that generation
+  double roughness = 1;        ///< the terrain-height multiplier of that generation (StageConfig::roughness_at)
   control::Genotype genotype;
 };
 
