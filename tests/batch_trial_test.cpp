@@ -132,6 +132,16 @@ TEST(BatchTrial, TrialsWithApproachOnlyLimitDampingGetRunTrialsBitsToo) {
   expect_batched_trials_are_run_trials(cfg);
 }
 
+// the contact damper that may pull (model.contact.damper: push_pull) runs in the lanes as in the
+// scalar step
+TEST(BatchTrial, TrialsWithAPushPullContactDamperGetRunTrialsBitsToo) {
+  TrialConfig cfg;
+  cfg.torque_budget_Nms = 600;
+  cfg.time_cap_s = 4.0;
+  cfg.model.contact.damper = model2d::ContactDamper::push_pull;
+  expect_batched_trials_are_run_trials(cfg);
+}
+
 TEST(BatchTrial, RunnerAndEvaluatorsGiveTheSameOutcomesWithSimdAutoAndOff) {
   TrialConfig on;
   on.time_cap_s = 5.0;

@@ -1,4 +1,4 @@
-// The contact law of Section 2.3: push-only spring-damper, Coulomb stick/slip.
+// The contact law of Section 2.3: push-only (or push-pull) spring-damper, Coulomb stick/slip.
 #include "lrwalk/model2d/contact.hpp"
 
 #include <gtest/gtest.h>
@@ -36,6 +36,36 @@ TEST(Contact, SpringAndDamperPushOnly) {
   r = contact_force(kParams, ground, {0.3, -0.002}, {0.0, 0.5}, st, true);
   EXPECT_EQ(r.normal_force_N, 0.0);
   EXPECT_FALSE(r.normal_damping);
+}
+
+TEST(Contact, PushPullDamperResistsAPointLeavingTheGround) {
+  ContactParams par = kParams;
+  par.damper = ContactDamper::push_pull;
+  const auto ground = terrain::Profile::flat(0.0);
+  ContactPointState st;
+  // at rest and moving in, the two laws agree to the bit
+  for (double vy : {0.0, -0.1, 0.01}) {
+    ContactPointState a, b;
+    const auto p = contact_force(par, ground, {0.3, -0.002}, {0.0, vy}, a, true);
+    const auto q = contact_force(kParams, ground, {0.3, -0.002}, {0.0, vy}, b, true);
+    EXPECT_EQ(p.normal_force_N, q.normal_force_N) << vy;
+    EXPECT_EQ(p.force_N, q.force_N) << vy;
+  }
+  // leaving fast, 2 mm deep: 100 N of spring, 1250 N of damper pulling the point back down
+  contact_force(par, ground, {0.3, -0.002}, {0.0, 0.0}, st, true);  // touch down at x = 0.3
+  const auto r = contact_force(par, ground, {0.3, -0.002}, {0.0, 0.5}, st, true);
+  EXPECT_TRUE(r.touching);
+  EXPECT_TRUE(r.normal_damping);  // the implicit solve takes the damper, pulling or not
+  EXPECT_NEAR(r.normal_force_N, 100.0 - 2500 * 0.5, 1e-9);
+  EXPECT_NEAR(r.force_N.y(), -1150.0, 1e-9);
+  // no friction while the normal force pulls: the Coulomb cap is mu max(0, Fn) = 0
+  const auto s = contact_force(par, ground, {0.301, -0.002}, {0.0, 0.5}, st, true);
+  EXPECT_TRUE(s.sliding);
+  EXPECT_EQ(s.tangential_force_N, 0.0);
+  // out of the ground, no force at all
+  const auto t = contact_force(par, ground, {0.3, 0.0001}, {0.0, 0.5}, st, true);
+  EXPECT_FALSE(t.touching);
+  EXPECT_EQ(t.force_N.norm(), 0.0);
 }
 
 TEST(Contact, SticksBelowTheStaticLimit) {

@@ -192,18 +192,22 @@ void contact_force_into_t(const ContactParams& par, const Ground& ground, MaskOf
       const T surface_x = px + depth * nx;
       // a point touching down anchors its tangential spring where it touched
       const T anchor_x = select(state.in_contact, state.anchor_x_m, surface_x);
-      // normal: spring and damper, pushing only
+      // normal: spring and damper; push_only clamps at 0, push_pull lets the damper pull while
+      // the point penetrates
       const T vn = vx * nx + vy * ny;
       T fn = par.k_N_per_m * depth - par.c_Ns_per_m * vn;
-      const MaskOf<T> normal_damping = par.c_Ns_per_m > 0.0 ? fn > 0.0 : never;
-      fn = select(fn < 0.0, T(0.0), fn);
-      // tangential: spring-damper to the anchor, Coulomb-capped
+      const bool pulls = par.damper == ContactDamper::push_pull;
+      const MaskOf<T> normal_damping =
+          par.c_Ns_per_m > 0.0 ? (pulls ? touching : fn > 0.0) : never;
+      const T fn_push = select(fn < 0.0, T(0.0), fn);
+      if (!pulls) fn = fn_push;
+      // tangential: spring-damper to the anchor, Coulomb-capped by the pushing part of Fn
       const T anchor_y = ground_height(ground, anchor_x, touching);
       const T stretch = (px - anchor_x) * tx + (py - anchor_y) * ty;
       const T vt = vx * tx + vy * ty;
       const T ft_trial = -par.kt_N_per_m * stretch - par.ct_Ns_per_m * vt;
-      const MaskOf<T> stick = abs(ft_trial) <= par.mu_static * fn;
-      const T ft = select(stick, ft_trial, copysign(par.mu_kinetic * fn, ft_trial));
+      const MaskOf<T> stick = abs(ft_trial) <= par.mu_static * fn_push;
+      const T ft = select(stick, ft_trial, copysign(par.mu_kinetic * fn_push, ft_trial));
       r.touching = touching;
       r.sliding = touching && !stick;
       r.normal_damping = touching && normal_damping;

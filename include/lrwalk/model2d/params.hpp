@@ -85,6 +85,20 @@ struct JointLimitParams {
   }
 };
 
+/// Whether the normal damper of a penetrating contact point may pull (docs/MODEL2D.md, "Ground
+/// contact"; docs/REPRODUCTION.md, E30).
+enum class ContactDamper {
+  push_only,  ///< Fn = max(0, k delta - c v_n): the contact only pushes, so a point that leaves
+              ///< the ground faster than k delta / c feels no force before it is out
+  push_pull,  ///< Fn = k delta - c v_n while delta > 0: the damper also resists a point leaving the
+              ///< ground (the linear spring-damper of many penalty codes); friction is capped by
+              ///< mu max(0, Fn)
+};
+constexpr auto enum_names(ContactDamper) {
+  return std::array{std::pair{ContactDamper::push_only, "push_only"},
+                    std::pair{ContactDamper::push_pull, "push_pull"}};
+}
+
 /// Penalty contact at heel and toe (Section 2.3, after Haavisto & Hyotyniemi 2004).
 struct ContactParams {
   double k_N_per_m = 50000;       ///< normal spring
@@ -93,6 +107,7 @@ struct ContactParams {
   double ct_Ns_per_m = 2500;      ///< tangential damper
   double mu_static = 1.2;
   double mu_kinetic = 0.6;
+  ContactDamper damper = ContactDamper::push_only;
   template <class V>
   void visit(V& v) {
     v("k", k_N_per_m, above(0, "N/m"));
@@ -101,6 +116,7 @@ struct ContactParams {
     v("ct", ct_Ns_per_m, at_least(0, "N s/m"));
     v("mu_static", mu_static, at_least(0));
     v("mu_kinetic", mu_kinetic, at_least(0));
+    v("damper", damper);
   }
 };
 
