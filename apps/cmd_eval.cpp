@@ -186,8 +186,8 @@ int run_eval(const EvalArgs& a) {
     if (s.end_reasons[static_cast<std::size_t>(reason)] > 0)
       std::printf(" %s %d", name, s.end_reasons[static_cast<std::size_t>(reason)]);
   std::printf("\n");
-  if (et.model == "3d") {
-    // the 3D trial classifies its falls (docs/MODEL3D.md "Fall causes")
+  {
+    // how the trials fell (docs/MODEL3D.md and docs/MODEL2D.md "Fall causes")
     std::printf("  fall causes:");
     for (const auto& [cause, name] : enum_names(trial::FallCause{}))
       if (cause != trial::FallCause::none && s.fall_causes[static_cast<std::size_t>(cause)] > 0)

@@ -50,9 +50,8 @@ END_REASONS: tuple[str, ...] = tuple(_core.end_reason_names())
 FALL_REASONS: frozenset[str] = frozenset(
     {"flight", "hip_low", "torso_angle", "body_contact", "diverged", "torso_roll"}
 )
-#: The names of ``fall_cause`` values, in the C++ enum's order (trial::FallCause): how a 3D trial
-#: fell (docs/MODEL3D.md "Fall causes"); a 2D fall is ``unclassified``, a trial that did not fall
-#: ``none``.
+#: The names of ``fall_cause`` values, in the C++ enum's order (trial::FallCause): how a trial
+#: fell (docs/MODEL3D.md and docs/MODEL2D.md "Fall causes"); a trial that did not fall ``none``.
 FALL_CAUSES: tuple[str, ...] = tuple(_core.fall_cause_names())
 
 #: One trial's outcome (the columns of ``lrwalk eval``'s trials CSV, and two more). Metrics that
@@ -73,9 +72,9 @@ OUTCOME_DTYPE = np.dtype(
         ("distance_m", np.float64),  # hip x at the end minus at the start, m
         ("positive_work_J", np.float64),  # positive work of the actuators, J
         ("fall_cause", "U14"),  # one of FALL_CAUSES
-        ("stance_phases", np.int32),  # 3D: stance phases begun (0 in 2D)
-        ("stance_breaks", np.int32),  # 3D: stance phases whose foot lost all contact briefly
-        ("swing_scuffs", np.int32),  # 3D: swing-foot scuffs of the ground
+        ("stance_phases", np.int32),  # stance phases begun (touch-downs after >= 50 ms in the air)
+        ("stance_breaks", np.int32),  # stance phases whose foot lost all contact briefly
+        ("swing_scuffs", np.int32),  # swing-foot scuffs of the ground
         # the lenient readings of C_mt (docs/REPRODUCTION.md "The definition of C_mt"), 1:
         ("cmt_net_power", np.float64),  # int max(0, sum_j tau_j phi'_j) dt / (M g distance)
         ("cmt_joint_net", np.float64),  # sum_j max(0, int tau_j phi'_j dt) / (M g distance)

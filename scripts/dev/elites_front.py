@@ -3,7 +3,8 @@
 (docs/REPRODUCTION.md, E23). A stage's tournament ranks its last generations' elites by mean
 fitness on a few terrains; this evaluates each of them (`elites_<stage>.yaml`) on N terrains with
 `lrwalk eval` and prints, per run, the spread of falls and C_mt, their correlation, and how many
-elites meet both of issue 11's LPD targets.
+elites meet both of issue 11's LPD targets; with the fall causes of the eval CSV, the swing-foot
+scuffs per stance phase and the share of falls that are trips, and their correlations (E31).
 
     scripts/dev/elites_front.py docs/results/paper2d/seed2 docs/results/lpd_k3/seed2 \
         --stage lpd --terrains 200 --seed 77 --work /work/exp/e23
@@ -42,9 +43,13 @@ def summarise(name: str, out: pathlib.Path) -> pd.DataFrame:
     for csv in sorted(out.glob("g*.csv")):
         t = pd.read_csv(csv)
         walked = t[t.fell == 0]
-        rows.append(dict(run=name, generation=int(csv.stem[1:]), falls_pct=100 * t.fell.mean(),
-                         fitness_m=t.fitness_m.mean(), cmt_all=t.cmt.mean(), cmt=walked.cmt.mean(),
-                         speed_mps=walked.speed_mps.mean(), step_m=walked.step_length_m.mean()))
+        row = dict(run=name, generation=int(csv.stem[1:]), falls_pct=100 * t.fell.mean(),
+                   fitness_m=t.fitness_m.mean(), cmt_all=t.cmt.mean(), cmt=walked.cmt.mean(),
+                   speed_mps=walked.speed_mps.mean(), step_m=walked.step_length_m.mean())
+        if "swing_scuffs" in t:  # how they fall (docs/MODEL2D.md "Fall causes"; E31)
+            row["scuffs_per_stance"] = t.swing_scuffs.sum() / max(1, t.stance_phases.sum())
+            row["trip_pct_of_falls"] = 100 * (t.fall_cause == "trip").sum() / max(1, t.fell.sum())
+        rows.append(row)
     return pd.DataFrame(rows)
 
 
@@ -74,6 +79,13 @@ def main() -> None:
         print(f"{name:24s} {len(g):6d} {g.falls_pct.min():5.1f}-{g.falls_pct.max():4.1f} "
               f"{g.cmt.min():.3f}-{g.cmt.max():.3f} {g.falls_pct.corr(g.cmt):5.2f} "
               f"{safest.falls_pct.mean():20.1f} %, {safest.cmt.mean():.3f} {both:4d}")
+    if "scuffs_per_stance" in table:
+        print(f"\n{'run':24s} {'scuffs per stance':>17s} {'trips % of falls':>16s} "
+              f"{'corr(falls, scuffs)':>19s} {'corr(scuffs, C_mt)':>18s}")
+        for name, g in table.groupby("run", sort=False):
+            print(f"{name:24s} {g.scuffs_per_stance.min():8.3f}-{g.scuffs_per_stance.max():.3f} "
+                  f"{g.trip_pct_of_falls.median():16.0f} {g.falls_pct.corr(g.scuffs_per_stance):19.2f} "
+                  f"{g.scuffs_per_stance.corr(g.cmt):18.2f}")
 
 
 if __name__ == "__main__":

@@ -51,6 +51,7 @@ Trial2dStepper::Trial2dStepper(const Model2d& model, const terrain::Profile& gro
       x0_(cfg.start.hip_x_m),
       s_(standing_state(model, x0_, ground.height(x0_))),
       stall_(cfg.stall, cfg.integrator.dt_s, x0_),
+      fall_cause_(s_.q[kY], FallCauseRules::planar()),
       end_x_(x0_) {
   // the standing start; one committed evaluation registers the points already on the ground
   DynamicsOptions opt;
@@ -67,6 +68,9 @@ bool Trial2dStepper::begin_step(const std::array<double, 2>& ankle_x) {
   if (ended()) return false;
   // roles from the contacts of the last step (at the first step: of the initial state)
   fc_ = foot_contacts(touching(), ankle_x);
+  // the state reached by the last step, under the stance leg that step was controlled with
+  fall_cause_.after_step({s_.t_s, dt_, {fc_.left, fc_.right}, stance_, {s_.q[kKneeL], s_.q[kKneeR]},
+                          ankle_x, s_.q[kY]});
   roles_ = control::assign_roles(fc_.left, fc_.right, fc_.left_ankle_x_m, fc_.right_ankle_x_m,
                                  stance_);
   if (roles_.flight) {  // Section 2.4: a flight phase is a fall (after the grace, if any)
@@ -155,8 +159,13 @@ EndReason Trial2dStepper::finish_step(StepStatus status) {
 }
 
 TrialOutcome Trial2dStepper::outcome() const {
-  return trial_outcome(reason_, end_x_ - x0_, end_t_, acc_, gait_,
-                       model_.total_mass_kg * model_.params.gravity_mps2);
+  TrialOutcome out = trial_outcome(reason_, end_x_ - x0_, end_t_, acc_, gait_,
+                                   model_.total_mass_kg * model_.params.gravity_mps2);
+  out.fall_cause = fall_cause_.cause(reason_);
+  out.stance_phases = fall_cause_.stance_phases();
+  out.stance_breaks = fall_cause_.stance_breaks();
+  out.swing_scuffs = fall_cause_.swing_scuffs();
+  return out;
 }
 
 }  // namespace lrwalk::trial

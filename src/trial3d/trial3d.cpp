@@ -7,7 +7,7 @@
 #include "lrwalk/core/io.hpp"
 #include "lrwalk/terrain/presets.hpp"
 #include "lrwalk/trial/walker_runner.hpp"
-#include "lrwalk/trial3d/fall_cause.hpp"
+#include "lrwalk/trial/fall_cause.hpp"
 #include "lrwalk/trial3d/sensors.hpp"
 
 namespace lrwalk::trial3d {
@@ -120,7 +120,7 @@ TrialOutcome run_trial3d(const control::LinearReactiveController& controller,
   trial::TrialAccounting acc;
   trial::GaitAccounting gait;
   trial::StallMonitor stall(cfg.stall, dt, x0);
-  FallCauseMonitor fall_cause(r.hip_position.z());
+  trial::FallCauseMonitor fall_cause(r.hip_position.z());
   control::Leg stance = cfg.start.pose.left_stance ? control::Leg::left : control::Leg::right;
   std::array<double, kNumInputs3d> raw{};
   std::array<double, kNumNetworks3d> tau_net{};

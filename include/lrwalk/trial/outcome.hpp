@@ -44,12 +44,11 @@ constexpr bool is_fall(EndReason r) {
          r == EndReason::body_contact || r == EndReason::diverged || r == EndReason::torso_roll;
 }
 
-/// Why a walker fell, classified from the last moments of the trial (trial3d/fall_cause.hpp,
-/// rules in docs/MODEL3D.md "Fall causes"). The 2D trial does not classify: its falls are
-/// `unclassified`.
+/// Why a walker fell, classified from the last moments of the trial (trial/fall_cause.hpp, rules
+/// in docs/MODEL3D.md "Fall causes", the 2D thresholds in docs/MODEL2D.md "Fall causes").
 enum class FallCause {
   none,            ///< not a fall
-  unclassified,    ///< a fall of a trial that does not classify (2D)
+  unclassified,    ///< a fall that no rule names (an outcome made without a FallCauseMonitor)
   rebound,         ///< flight: the last foot left the ground soon after touching down
   running_flight,  ///< flight: the last foot pushed off after a full stance, hip moving up
   flight,          ///< flight, neither a rebound nor a running flight
@@ -98,7 +97,7 @@ struct TrialOutcome {
   double cmt_net_power = 0.0;
   double cmt_joint_net = 0.0;
   double cmt_net = 0.0;
-  FallCause fall_cause = FallCause::none;  ///< why it fell (`unclassified` in 2D)
+  FallCause fall_cause = FallCause::none;  ///< why it fell (trial/fall_cause.hpp)
   int stance_phases = 0;  ///< 3D: stance phases begun (touch-downs after >= 0.05 s in the air)
   int stance_breaks = 0;  ///< 3D: stance phases in which the foot lost all contact for < 0.05 s
   int swing_scuffs = 0;   ///< 3D: swing-foot scuffs (trial3d/fall_cause.hpp)

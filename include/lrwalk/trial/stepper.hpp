@@ -11,6 +11,7 @@
 #include "lrwalk/model2d/dynamics.hpp"
 #include "lrwalk/model2d/model.hpp"
 #include "lrwalk/terrain/profile.hpp"
+#include "lrwalk/trial/fall_cause.hpp"
 #include "lrwalk/trial/sensors.hpp"
 #include "lrwalk/trial/trial.hpp"
 
@@ -80,6 +81,7 @@ class Trial2dStepper {
   StallMonitor stall_;
   TrialAccounting acc_;
   GaitAccounting gait_;
+  FallCauseMonitor fall_cause_;  // fed the state at the start of every step (begin_step)
   control::Leg stance_ = control::Leg::left;
   control::Roles roles_;
   trial::FootContacts fc_;

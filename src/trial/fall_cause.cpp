@@ -1,9 +1,6 @@
-#include "lrwalk/trial3d/fall_cause.hpp"
+#include "lrwalk/trial/fall_cause.hpp"
 
-namespace lrwalk::trial3d {
-
-using trial::EndReason;
-using trial::FallCause;
+namespace lrwalk::trial {
 
 FallCauseMonitor::FallCauseMonitor(double hip_z_m, const FallCauseRules& rules)
     : rules_(rules), hip_z_m_(hip_z_m) {}
@@ -47,7 +44,7 @@ void FallCauseMonitor::after_step(const FallStep& s) {
 }
 
 FallCause FallCauseMonitor::cause(EndReason reason) const {
-  if (!trial::is_fall(reason)) return FallCause::none;
+  if (!is_fall(reason)) return FallCause::none;
   if (reason == EndReason::diverged) return FallCause::diverged;
   if (end_t_s_ - last_scuff_t_s_ <= rules_.trip_window_s) return FallCause::trip;
   switch (reason) {
@@ -62,4 +59,4 @@ FallCause FallCauseMonitor::cause(EndReason reason) const {
   }
 }
 
-}  // namespace lrwalk::trial3d
+}  // namespace lrwalk::trial
