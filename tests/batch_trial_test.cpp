@@ -142,6 +142,15 @@ TEST(BatchTrial, TrialsWithAPushPullContactDamperGetRunTrialsBitsToo) {
   expect_batched_trials_are_run_trials(cfg);
 }
 
+// the torque cost of the network outputs (torque_cost: network_outputs) reads each lane's roles
+TEST(BatchTrial, TrialsThatCostTheNetworkOutputsGetRunTrialsBitsToo) {
+  TrialConfig cfg;
+  cfg.torque_budget_Nms = 600;
+  cfg.time_cap_s = 4.0;
+  cfg.torque_cost = TorqueCost::network_outputs;
+  expect_batched_trials_are_run_trials(cfg);
+}
+
 TEST(BatchTrial, RunnerAndEvaluatorsGiveTheSameOutcomesWithSimdAutoAndOff) {
   TrialConfig on;
   on.time_cap_s = 5.0;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lrwalk/control/genotype_io.hpp"
+#include "lrwalk/core/error.hpp"
 #include "lrwalk/model2d/dynamics.hpp"
 #include "lrwalk/walker/walker.hpp"
 #include "lrwalk/trial/evaluate.hpp"
@@ -86,16 +87,25 @@ TEST(Trial2dStepper, OutsideTorquesAreAccountedAndAnEndedTrialStaysEnded) {
   EXPECT_EQ(stepper.time_s(), before.sim_time_s);
 }
 
+// a trial that only its time cap ends (the budget out of reach): two accountings of one trajectory
+TrialConfig capped_at(double time_cap_s) {
+  TrialConfig c;
+  c.torque_budget_Nms = 1e6;
+  c.time_cap_s = time_cap_s;
+  return c;
+}
+
+control::Genotype source_genotype(const std::string& path) {
+  return walker::load_genotype(std::string(LRWALK_SOURCE_DIR) + "/" + path);
+}
+
 // count_limit_torques: the accounting takes each step's actuator torques plus the limit torques
 // the dynamics applied in that step (evaluate_dynamics at the start-of-step state); the trajectory
 // is the one without it, and the accounts differ (the walker leans on its limits, mostly pushing
 // into them: the motor then delivers the difference, less than the actuator torque alone).
 TEST(Trial2dStepper, CountedLimitTorquesAreThoseTheDynamicsApplied) {
-  const auto g = walker::load_genotype(std::string(LRWALK_SOURCE_DIR) +
-                                        "/docs/results/paper_lpd_winner_seed1.yaml");
-  TrialConfig passive;
-  passive.torque_budget_Nms = 1e6;
-  passive.time_cap_s = 3.0;
+  const auto g = source_genotype("docs/results/paper_lpd_winner_seed1.yaml");
+  const TrialConfig passive = capped_at(3.0);
   TrialConfig counted = passive;
   counted.count_limit_torques = true;
   const Model2d model = make_model(passive.model);
@@ -133,6 +143,61 @@ TEST(Trial2dStepper, CountedLimitTorquesAreThoseTheDynamicsApplied) {
   EXPECT_GT(std::abs(got.torque_cost_Nms - without.torque_cost_Nms), 1.0);
   EXPECT_TRUE(same_bits(run_trial(model, controller, ground, counted).torque_cost_Nms,
                         got.torque_cost_Nms));
+}
+
+// torque_cost: network_outputs sums Eq. 4 over the six networks' outputs, recovered from the
+// motors by undoing Eq. 6 (network 1's output is the two hip motors' sum, network 2's the swing
+// hip's, the roles those the step's torques were computed under); the trajectory and the work are
+// the motors' reading's, and on an LPD walker whose stance hip holds a leaning torso against the
+// swing hip the two sums differ by several per cent.
+TEST(Trial2dStepper, NetworkOutputTorqueCostSumsTheNetworksBeforeEq6) {
+  const auto g = source_genotype("configs/genotypes/paper2d/lpd_seed2.yaml");
+  const TrialConfig motors = capped_at(4.0);
+  TrialConfig networks = motors;
+  networks.torque_cost = TorqueCost::network_outputs;
+  const Model2d model = make_model(motors.model);
+  const terrain::Profile ground = trial_terrain(trial_terrain_params(motors), 31, 0);
+  const control::LinearReactiveController controller(g);
+  const double dt = motors.integrator.dt_s;
+
+  Trial2dStepper stepper(model, ground, networks);
+  std::array<double, kNumNetworks2d> tau_net{};
+  double cost = 0.0, motor_cost = 0.0;
+  while (stepper.begin_step()) {
+    controller.compute(stepper.time_s(), stepper.raw_sensors(), tau_net);
+    const Joint6 tau = joint_torques(tau_net, stepper.roles());
+    // Eq. 4 over the networks, from the controller's role-ordered outputs, whose first is
+    // already Eq. 6's tau_1 - tau_2
+    double step_cost = std::abs(tau_net[0] + tau_net[1]);
+    for (int n = 1; n < kNumNetworks2d; ++n) step_cost += std::abs(tau_net[n]);
+    cost += step_cost * dt;
+    motor_cost += tau.cwiseAbs().sum() * dt;
+    if (stepper.advance(tau) != EndReason::none) break;
+  }
+  const TrialOutcome got = stepper.outcome();
+  const TrialOutcome by_motors = run_trial(model, controller, ground, motors);
+  EXPECT_EQ(got.reason, by_motors.reason);
+  EXPECT_TRUE(same_bits(got.fitness_m, by_motors.fitness_m));  // accounting only
+  EXPECT_TRUE(same_bits(got.positive_work_J, by_motors.positive_work_J));
+  EXPECT_NEAR(got.torque_cost_Nms, cost, 1e-9 * cost);
+  EXPECT_NEAR(by_motors.torque_cost_Nms, motor_cost, 1e-9 * motor_cost);
+  EXPECT_LT(got.torque_cost_Nms, 0.97 * by_motors.torque_cost_Nms);
+  EXPECT_TRUE(same_bits(run_trial(model, controller, ground, networks).torque_cost_Nms,
+                        got.torque_cost_Nms));
+}
+
+TEST(Trial2dStepper, TheNetworkOutputCostIsAKeyAndDoesNotTakeTheLimitsToo) {
+  EXPECT_EQ(load_trial_config("", {}).torque_cost, TorqueCost::joint_motors);
+  EXPECT_EQ(load_trial_config("", {"torque_cost=network_outputs"}).torque_cost,
+            TorqueCost::network_outputs);
+  try {  // the limits' torques are the motors' (count_limit_torques): no network owns them
+    load_trial_config("", {"torque_cost=network_outputs", "count_limit_torques=true"});
+    ADD_FAILURE() << "network_outputs with count_limit_torques accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("torque_cost"), std::string::npos) << m;
+    EXPECT_NE(m.find("count_limit_torques"), std::string::npos) << m;
+  }
 }
 
 }  // namespace

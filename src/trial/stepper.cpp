@@ -130,6 +130,13 @@ EndReason Trial2dStepper::finish_step(StepStatus status) {
     // the limits' torques of the step, as its dynamics applied them (start-of-step state)
     const Joint6 motor = tau + joint_limit_torques(model_.params, q_before, qd_before_);
     acc_.add_step(motor, rate, dt_);
+  } else if (cfg_.torque_cost == TorqueCost::network_outputs) {
+    // Eq. 6 made the stance hip's motor tau_1 - tau_2 and the swing hip's tau_2: network 1's
+    // output is the two hip motors' sum, network 2's the swing hip's
+    const int swing_hip = roles_.stance == control::Leg::left ? 3 : 0;
+    double cost = std::abs(tau[0] + tau[3]) + std::abs(tau[swing_hip]);
+    for (int j : {1, 2, 4, 5}) cost += std::abs(tau[j]);
+    acc_.add_step(tau, rate, dt_, cost);
   } else {
     acc_.add_step(tau, rate, dt_);
   }

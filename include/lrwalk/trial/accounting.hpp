@@ -38,10 +38,17 @@ struct TrialAccounting {
   /// torque exactly, whatever the integrator.
   void add_step(std::span<const double> torque_Nm, std::span<const double> joint_rate_radps,
                 double dt_s) {
+    double cost = 0.0;
+    for (double t : torque_Nm) cost += std::abs(t);
+    add_step(torque_Nm, joint_rate_radps, dt_s, cost);
+  }
+  /// The same with the step's torque cost rate given (sum of |tau| over whatever Eq. 4 sums, N m;
+  /// TorqueCost::network_outputs), the work still the joints'.
+  void add_step(std::span<const double> torque_Nm, std::span<const double> joint_rate_radps,
+                double dt_s, double cost) {
     assert(torque_Nm.size() <= kMaxJoints && joint_rate_radps.size() == torque_Nm.size());
-    double cost = 0.0, work = 0.0, net = 0.0;
+    double work = 0.0, net = 0.0;
     for (std::size_t j = 0; j < torque_Nm.size(); ++j) {
-      cost += std::abs(torque_Nm[j]);
       const double p = torque_Nm[j] * joint_rate_radps[j];
       work += p > 0.0 ? p : 0.0;
       net += p;
@@ -57,6 +64,11 @@ struct TrialAccounting {
                 double dt_s) {
     add_step(std::span<const double>(torque_Nm.data(), model2d::kNumJoints),
              std::span<const double>(joint_rate_radps.data(), model2d::kNumJoints), dt_s);
+  }
+  void add_step(const model2d::Joint6& torque_Nm, const model2d::Joint6& joint_rate_radps,
+                double dt_s, double cost) {
+    add_step(std::span<const double>(torque_Nm.data(), model2d::kNumJoints),
+             std::span<const double>(joint_rate_radps.data(), model2d::kNumJoints), dt_s, cost);
   }
 };
 

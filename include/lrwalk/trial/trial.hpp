@@ -79,6 +79,17 @@ constexpr auto enum_names(SimdMode) {
   return std::array{std::pair{SimdMode::auto_select, "auto"}, std::pair{SimdMode::off, "off"}};
 }
 
+/// Whose torques Eq. 4's torque cost sums ("tau_n is the torque of the motor for the nth
+/// network"). joint_motors: the six joint motors (the default). network_outputs: the six networks'
+/// outputs, before Eq. 6 combines the two hip networks in the stance hip's motor (tau_1 is then
+/// the sum of the two hip motors' torques, tau_2 the swing hip's). Positive work and C_mt are the
+/// motors' either way (docs/REPRODUCTION.md, reading 12 and E34).
+enum class TorqueCost { joint_motors, network_outputs };
+constexpr auto enum_names(TorqueCost) {
+  return std::array{std::pair{TorqueCost::joint_motors, "joint_motors"},
+                    std::pair{TorqueCost::network_outputs, "network_outputs"}};
+}
+
 /// Everything about a trial except the controller and the terrain seed: the shared rules
 /// (rules.hpp: terrain, torque_budget, time_cap, stall; 2D defaults paper2d and 3000 N m s, the
 /// paper's LPD budget; 1000 for FIL, Section 2.7.3) and the 2D walker's own keys.
@@ -97,6 +108,7 @@ struct TrialConfig : TrialRules {
   /// positive work and C_mt: the reading where the limits are PD controllers run by the motors
   /// (Section 2.1). Off (the default): the limits are passive and free (docs/REPRODUCTION.md E25)
   bool count_limit_torques = false;
+  TorqueCost torque_cost = TorqueCost::joint_motors;  ///< Eq. 4's sum: motors or network outputs
   model2d::IntegratorConfig integrator;  ///< semi-implicit Euler, 0.2 ms, implicit damping
   FallConfig fall;
   StartConfig start;
@@ -108,6 +120,7 @@ struct TrialConfig : TrialRules {
     visit_rules(v, [&](V& w) { w("work_budget", work_budget_J, at_least(0, "J")); });
     v("joint_limits", joint_limits);
     v("count_limit_torques", count_limit_torques);
+    v("torque_cost", torque_cost);
     v("integrator", integrator);
     v("fall", fall);
     v("start", start);
