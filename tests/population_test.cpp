@@ -95,8 +95,10 @@ TEST(PdPopulation, FollowsItsConfigAndIsDeterministic) {
   cfg.init_max = 0.1;
   cfg.alpha_min = 0.5;
   cfg.alpha_max = 0.6;
+  cfg.output_scale_Nm = 250;  // the PD gains hold in N m whatever the unit of the weights
   const auto pop = pd_lpd_population(L(), cfg, 40, 3);
   for (const Genotype& g : pop) {
+    EXPECT_EQ(g.output_scale, 250.0);
     for (int n = 0; n < kNets; ++n) {
       const int a = L().local_angle[n], r = L().local_rate[n], b = L().bias;
       const double d = L().drive_sign[n], S = g.output_scale;

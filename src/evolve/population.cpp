@@ -30,6 +30,7 @@ std::vector<Genotype> pd_lpd_population(const control::ChannelLayout& layout,
   for (int k = 0; k < count; ++k) {
     Rng rng = population_stream(seed, 0, static_cast<std::uint64_t>(k), attempt);
     Genotype g = Genotype::zeros(layout, mask, control::OutputMode::torque, true);
+    g.output_scale = cfg.output_scale_Nm;
     std::vector<double> set(nn);
     for (auto& s : set) s = rng.uniform(cfg.set_min_rad, cfg.set_max_rad);
     g.w_walk = control::pd_equivalent_weights(layout, g.normalisation, cfg.kp_Nm_per_rad,

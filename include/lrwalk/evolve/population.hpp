@@ -22,6 +22,11 @@ struct PdPopulationConfig {
   /// initiation torques of up to 300 N m and stalled seeds)
   double init_min = -0.01, init_max = 0.01;
   double alpha_min = 0.8, alpha_max = 1.2;
+  /// N m per unit of network output (the genotypes' output_scale): the PD-equivalent weights are
+  /// computed for it, so it changes no torque of the first generation, only what a mutation of
+  /// sigma means in N m (docs/REPRODUCTION.md, reading 5 and E35). The initiation weights stay in
+  /// its units.
+  double output_scale_Nm = 100.0;
   template <class V>
   void visit(V& v) {
     v("kp", kp_Nm_per_rad, at_least(0, "N m/rad"));
@@ -32,6 +37,7 @@ struct PdPopulationConfig {
     v("init_max", init_max);
     v("alpha_min", alpha_min, above(0));
     v("alpha_max", alpha_max, above(0));
+    v("output_scale", output_scale_Nm, above(0, "N m"));
   }
 };
 
