@@ -169,5 +169,14 @@ TEST(Golden, ShippedPaper3dSilWinner) {
   expect_3d("configs/genotypes/paper3d/sil_best.yaml", {"time_cap=6"}, sil);
 }
 
+// the SIL winner of the second paper-length run (docs/results/paper3d/seed2), the same way
+TEST(Golden, ShippedPaper3dSilWinnerOfSeed2) {
+  const Golden sil[] = {
+      {13.308002810058904, 197.1216791956165, 6.000000000000338, trial::EndReason::time_cap},
+      {13.268585717148015, 197.02929403104505, 6.000000000000338, trial::EndReason::time_cap},
+      {13.310004677366711, 197.2115769787941, 6.000000000000338, trial::EndReason::time_cap}};
+  expect_3d("configs/genotypes/paper3d/sil_seed2.yaml", {"time_cap=6"}, sil);
+}
+
 }  // namespace
 }  // namespace lrwalk
