@@ -133,9 +133,10 @@ EndReason Trial2dStepper::finish_step(StepStatus status) {
   } else if (cfg_.torque_cost == TorqueCost::network_outputs) {
     // Eq. 6 made the stance hip's motor tau_1 - tau_2 and the swing hip's tau_2: network 1's
     // output is the two hip motors' sum, network 2's the swing hip's
-    const int swing_hip = roles_.stance == control::Leg::left ? 3 : 0;
-    double cost = std::abs(tau[0] + tau[3]) + std::abs(tau[swing_hip]);
-    for (int j : {1, 2, 4, 5}) cost += std::abs(tau[j]);
+    constexpr int hip_l = kHipL - kHipL, hip_r = kHipR - kHipL;  // Joint6 index = q index - kHipL
+    const int swing_hip = roles_.stance == control::Leg::left ? hip_r : hip_l;
+    double cost = std::abs(tau[hip_l] + tau[hip_r]) + std::abs(tau[swing_hip]);
+    for (int c : {kKneeL, kAnkleL, kKneeR, kAnkleR}) cost += std::abs(tau[c - kHipL]);
     acc_.add_step(tau, rate, dt_, cost);
   } else {
     acc_.add_step(tau, rate, dt_);
