@@ -131,13 +131,7 @@ EndReason Trial2dStepper::finish_step(StepStatus status) {
     const Joint6 motor = tau + joint_limit_torques(model_.params, q_before, qd_before_);
     acc_.add_step(motor, rate, dt_);
   } else if (cfg_.torque_cost == TorqueCost::network_outputs) {
-    // Eq. 6 made the stance hip's motor tau_1 - tau_2 and the swing hip's tau_2: network 1's
-    // output is the two hip motors' sum, network 2's the swing hip's
-    constexpr int hip_l = kHipL - kHipL, hip_r = kHipR - kHipL;  // Joint6 index = q index - kHipL
-    const int swing_hip = roles_.stance == control::Leg::left ? hip_r : hip_l;
-    double cost = std::abs(tau[hip_l] + tau[hip_r]) + std::abs(tau[swing_hip]);
-    for (int c : {kKneeL, kAnkleL, kKneeR, kAnkleR}) cost += std::abs(tau[c - kHipL]);
-    acc_.add_step(tau, rate, dt_, cost);
+    acc_.add_step(tau, rate, dt_, network_output_torque_sum(tau, roles_));
   } else {
     acc_.add_step(tau, rate, dt_);
   }

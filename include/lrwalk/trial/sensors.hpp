@@ -9,6 +9,8 @@
 // flag; bias = 1.
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <span>
 
 #include "lrwalk/control/layout.hpp"
@@ -64,6 +66,26 @@ inline model2d::Joint6 joint_torques(std::span<const double> network_torque_Nm,
       (left ? tau[kStanceAnkle] : tau[kSwingAnkle]), (left ? tau[kInterLeg] : tau[kUpperBody]),
       (left ? tau[kSwingKnee] : tau[kStanceKnee]), (left ? tau[kSwingAnkle] : tau[kStanceAnkle]);
   return out;
+}
+
+/// The sum of |network output| over the networks (Eq. 4 read as the networks' torques,
+/// TorqueCost::network_outputs) from the joint torques they drove: joint_torques inverted, then
+/// Eq. 6 undone with the layout's isolation pairs (network 1's own output is the motors' tau_1
+/// plus network 2's).
+inline double network_output_torque_sum(const model2d::Joint6& tau, const control::Roles& roles) {
+  const bool left = roles.stance == control::Leg::left;
+  const int stance = left ? 0 : 3, swing = left ? 3 : 0;  // Joint6: hip, knee, ankle per leg
+  std::array<double, kNumNetworks2d> out{};
+  out[kUpperBody] = tau[stance];
+  out[kInterLeg] = tau[swing];
+  out[kStanceKnee] = tau[stance + 1];
+  out[kSwingKnee] = tau[swing + 1];
+  out[kStanceAnkle] = tau[stance + 2];
+  out[kSwingAnkle] = tau[swing + 2];
+  for (const auto& [target, source] : sensor_layout().isolated) out[target] += out[source];
+  double sum = 0.0;
+  for (double t : out) sum += std::abs(t);
+  return sum;
 }
 
 }  // namespace lrwalk::trial
