@@ -151,6 +151,15 @@ TEST(BatchTrial, TrialsThatCostTheNetworkOutputsGetRunTrialsBitsToo) {
   expect_batched_trials_are_run_trials(cfg);
 }
 
+// the motors and the limits paid apart (torque_cost: motors_and_limits) from each lane's state
+TEST(BatchTrial, TrialsThatPayTheLimitsApartGetRunTrialsBitsToo) {
+  TrialConfig cfg;
+  cfg.torque_budget_Nms = 600;
+  cfg.time_cap_s = 4.0;
+  cfg.torque_cost = TorqueCost::motors_and_limits;
+  expect_batched_trials_are_run_trials(cfg);
+}
+
 TEST(BatchTrial, RunnerAndEvaluatorsGiveTheSameOutcomesWithSimdAutoAndOff) {
   TrialConfig on;
   on.time_cap_s = 5.0;

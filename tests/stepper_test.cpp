@@ -99,6 +99,28 @@ control::Genotype source_genotype(const std::string& path) {
   return walker::load_genotype(std::string(LRWALK_SOURCE_DIR) + "/" + path);
 }
 
+// Steps a trial to its end under the controller and hands f each step's motor torques, the limit
+// torques the dynamics applied in it (evaluate_dynamics at the start-of-step state) and the
+// mean joint rates over the step.
+template <class F>
+void step_with_limit_torques(Trial2dStepper& stepper, const Model2d& model,
+                             const terrain::Profile& ground,
+                             const control::LinearReactiveController& controller, double dt, F&& f) {
+  std::array<double, kNumNetworks2d> tau_net{};
+  while (stepper.begin_step()) {
+    controller.compute(stepper.time_s(), stepper.raw_sensors(), tau_net);
+    const Joint6 tau = joint_torques(tau_net, stepper.roles());
+    const State2d before = stepper.state();
+    DynamicsEval ev;
+    auto contacts = before.contacts;  // not committed: only the limit torques are read
+    evaluate_dynamics(model, &ground, before.q, before.qd, tau, contacts, false, {}, ev);
+    const EndReason end = stepper.advance(tau);
+    const Joint6 rate = (stepper.state().q - before.q).segment<kNumJoints>(kHipL) / dt;
+    f(tau, ev.limit_torque_Nm, rate);
+    if (end != EndReason::none) break;
+  }
+}
+
 // count_limit_torques: the accounting takes each step's actuator torques plus the limit torques
 // the dynamics applied in that step (evaluate_dynamics at the start-of-step state); the trajectory
 // is the one without it, and the accounts differ (the walker leans on its limits, mostly pushing
@@ -114,25 +136,16 @@ TEST(Trial2dStepper, CountedLimitTorquesAreThoseTheDynamicsApplied) {
   const double dt = passive.integrator.dt_s;
 
   Trial2dStepper stepper(model, ground, counted);
-  std::array<double, kNumNetworks2d> tau_net{};
   double cost = 0.0, work = 0.0, limit_cost = 0.0;
-  while (stepper.begin_step()) {
-    controller.compute(stepper.time_s(), stepper.raw_sensors(), tau_net);
-    const Joint6 tau = joint_torques(tau_net, stepper.roles());
-    const State2d before = stepper.state();
-    DynamicsEval ev;
-    auto contacts = before.contacts;  // not committed: only the limit torques are read
-    evaluate_dynamics(model, &ground, before.q, before.qd, tau, contacts, false, {}, ev);
-    const EndReason end = stepper.advance(tau);
-    const Joint6 rate = (stepper.state().q - before.q).segment<kNumJoints>(kHipL) / dt;
-    for (int j = 0; j < kNumJoints; ++j) {
-      const double motor = tau[j] + ev.limit_torque_Nm[j];
-      cost += std::abs(motor) * dt;
-      work += std::max(0.0, motor * rate[j]) * dt;
-      limit_cost += std::abs(ev.limit_torque_Nm[j]) * dt;
-    }
-    if (end != EndReason::none) break;
-  }
+  step_with_limit_torques(stepper, model, ground, controller, dt,
+                          [&](const Joint6& tau, const Joint6& limit, const Joint6& rate) {
+                            for (int j = 0; j < kNumJoints; ++j) {
+                              const double motor = tau[j] + limit[j];
+                              cost += std::abs(motor) * dt;
+                              work += std::max(0.0, motor * rate[j]) * dt;
+                              limit_cost += std::abs(limit[j]) * dt;
+                            }
+                          });
   const TrialOutcome got = stepper.outcome();
   const TrialOutcome without = run_trial(model, controller, ground, passive);
   EXPECT_EQ(got.reason, without.reason);
@@ -142,6 +155,42 @@ TEST(Trial2dStepper, CountedLimitTorquesAreThoseTheDynamicsApplied) {
   EXPECT_GT(limit_cost, 1.0);  // N m s: the limits did act
   EXPECT_GT(std::abs(got.torque_cost_Nms - without.torque_cost_Nms), 1.0);
   EXPECT_TRUE(same_bits(run_trial(model, controller, ground, counted).torque_cost_Nms,
+                        got.torque_cost_Nms));
+}
+
+// torque_cost: motors_and_limits pays each joint's motor and its soft limit apart (twelve
+// actuators, |tau| + |tau_limit| per joint, the limit torques those the dynamics applied in the
+// step); the trajectory and the work are the motors' reading's, and the cost is above both the
+// motors' alone and count_limit_torques' netted one (the walker leans on its limits).
+TEST(Trial2dStepper, LimitsPaidApartCostTheirOwnTorqueBesideTheMotors) {
+  const auto g = source_genotype("docs/results/paper_lpd_winner_seed1.yaml");
+  const TrialConfig motors = capped_at(3.0);
+  TrialConfig apart = motors, netted = motors;
+  apart.torque_cost = TorqueCost::motors_and_limits;
+  netted.count_limit_torques = true;
+  const Model2d model = make_model(motors.model);
+  const terrain::Profile ground = trial_terrain(trial_terrain_params(motors), 3, 1);
+  const control::LinearReactiveController controller(g);
+  const double dt = motors.integrator.dt_s;
+
+  Trial2dStepper stepper(model, ground, apart);
+  double cost = 0.0, limit_cost = 0.0;
+  step_with_limit_torques(stepper, model, ground, controller, dt,
+                          [&](const Joint6& tau, const Joint6& limit, const Joint6&) {
+                            cost += (tau.cwiseAbs().sum() + limit.cwiseAbs().sum()) * dt;
+                            limit_cost += limit.cwiseAbs().sum() * dt;
+                          });
+  const TrialOutcome got = stepper.outcome();
+  const TrialOutcome by_motors = run_trial(model, controller, ground, motors);
+  const TrialOutcome by_netted = run_trial(model, controller, ground, netted);
+  EXPECT_EQ(got.reason, by_motors.reason);
+  EXPECT_TRUE(same_bits(got.fitness_m, by_motors.fitness_m));  // accounting only
+  EXPECT_TRUE(same_bits(got.positive_work_J, by_motors.positive_work_J));
+  EXPECT_NEAR(got.torque_cost_Nms, cost, 1e-9 * cost);
+  EXPECT_GT(limit_cost, 1.0);  // N m s: the limits did act
+  EXPECT_NEAR(got.torque_cost_Nms, by_motors.torque_cost_Nms + limit_cost, 1e-9 * cost);
+  EXPECT_GT(got.torque_cost_Nms, by_netted.torque_cost_Nms + 1.0);
+  EXPECT_TRUE(same_bits(run_trial(model, controller, ground, apart).torque_cost_Nms,
                         got.torque_cost_Nms));
 }
 
@@ -193,6 +242,14 @@ TEST(Trial2dStepper, TheNetworkOutputCostIsAKeyAndDoesNotTakeTheLimitsToo) {
   try {  // the limits' torques are the motors' (count_limit_torques): no network owns them
     load_trial_config("", {"torque_cost=network_outputs", "count_limit_torques=true"});
     ADD_FAILURE() << "network_outputs with count_limit_torques accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("torque_cost"), std::string::npos) << m;
+    EXPECT_NE(m.find("count_limit_torques"), std::string::npos) << m;
+  }
+  try {  // the limits paid apart and netted into the motors at once: two readings of one torque
+    load_trial_config("", {"torque_cost=motors_and_limits", "count_limit_torques=true"});
+    ADD_FAILURE() << "motors_and_limits with count_limit_torques accepted";
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("torque_cost"), std::string::npos) << m;

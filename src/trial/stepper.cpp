@@ -132,6 +132,9 @@ EndReason Trial2dStepper::finish_step(StepStatus status) {
     acc_.add_step(motor, rate, dt_);
   } else if (cfg_.torque_cost == TorqueCost::network_outputs) {
     acc_.add_step(tau, rate, dt_, network_output_torque_sum(tau, roles_));
+  } else if (cfg_.torque_cost == TorqueCost::motors_and_limits && cfg_.joint_limits) {
+    const Joint6 limit = joint_limit_torques(model_.params, q_before, qd_before_);
+    acc_.add_step(tau, rate, dt_, tau.cwiseAbs().sum() + limit.cwiseAbs().sum());
   } else {
     acc_.add_step(tau, rate, dt_);
   }

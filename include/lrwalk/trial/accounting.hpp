@@ -38,26 +38,13 @@ struct TrialAccounting {
   /// torque exactly, whatever the integrator.
   void add_step(std::span<const double> torque_Nm, std::span<const double> joint_rate_radps,
                 double dt_s) {
-    double cost = 0.0;
-    for (double t : torque_Nm) cost += std::abs(t);
-    add_step(torque_Nm, joint_rate_radps, dt_s, cost);
+    accumulate(torque_Nm, joint_rate_radps, dt_s, nullptr);
   }
   /// The same with the step's torque cost rate given (sum of |tau| over whatever Eq. 4 sums, N m;
   /// TorqueCost::network_outputs), the work still the joints'.
   void add_step(std::span<const double> torque_Nm, std::span<const double> joint_rate_radps,
                 double dt_s, double cost) {
-    assert(torque_Nm.size() <= kMaxJoints && joint_rate_radps.size() == torque_Nm.size());
-    double work = 0.0, net = 0.0;
-    for (std::size_t j = 0; j < torque_Nm.size(); ++j) {
-      const double p = torque_Nm[j] * joint_rate_radps[j];
-      work += p > 0.0 ? p : 0.0;
-      net += p;
-      joint_net_work_J[j] += p * dt_s;
-    }
-    torque_cost_Nms += cost * dt_s;
-    positive_work_J += work * dt_s;
-    net_positive_power_J += (net > 0.0 ? net : 0.0) * dt_s;
-    net_work_J += net * dt_s;
+    accumulate(torque_Nm, joint_rate_radps, dt_s, &cost);
   }
   /// The 2D walker's six joints (Joint6 order).
   void add_step(const model2d::Joint6& torque_Nm, const model2d::Joint6& joint_rate_radps,
@@ -69,6 +56,27 @@ struct TrialAccounting {
                 double dt_s, double cost) {
     add_step(std::span<const double>(torque_Nm.data(), model2d::kNumJoints),
              std::span<const double>(joint_rate_radps.data(), model2d::kNumJoints), dt_s, cost);
+  }
+
+ private:
+  /// One loop over the joints for cost, work and its readings (the hot path of every trial
+  /// step); given_cost_Nm, when set, replaces the sum of |tau|.
+  void accumulate(std::span<const double> torque_Nm, std::span<const double> joint_rate_radps,
+                  double dt_s, const double* given_cost_Nm) {
+    assert(torque_Nm.size() <= kMaxJoints && joint_rate_radps.size() == torque_Nm.size());
+    double cost = 0.0, work = 0.0, net = 0.0;
+    for (std::size_t j = 0; j < torque_Nm.size(); ++j) {
+      if (given_cost_Nm == nullptr) cost += std::abs(torque_Nm[j]);
+      const double p = torque_Nm[j] * joint_rate_radps[j];
+      work += p > 0.0 ? p : 0.0;
+      net += p;
+      joint_net_work_J[j] += p * dt_s;
+    }
+    if (given_cost_Nm != nullptr) cost = *given_cost_Nm;
+    torque_cost_Nms += cost * dt_s;
+    positive_work_J += work * dt_s;
+    net_positive_power_J += (net > 0.0 ? net : 0.0) * dt_s;
+    net_work_J += net * dt_s;
   }
 };
 

@@ -82,12 +82,16 @@ constexpr auto enum_names(SimdMode) {
 /// Whose torques Eq. 4's torque cost sums ("tau_n is the torque of the motor for the nth
 /// network"). joint_motors: the six joint motors (the default). network_outputs: the six networks'
 /// outputs, before Eq. 6 combines the two hip networks in the stance hip's motor (tau_1 is then
-/// the sum of the two hip motors' torques, tau_2 the swing hip's). Positive work and C_mt are the
-/// motors' either way (docs/REPRODUCTION.md, reading 12 and E34).
-enum class TorqueCost { joint_motors, network_outputs };
+/// the sum of the two hip motors' torques, tau_2 the swing hip's). motors_and_limits: the six
+/// joint motors and the six soft limits as twelve actuators, each paying its own |tau| (a limit
+/// pushing back against its motor costs both; count_limit_torques instead nets the two per joint).
+/// Positive work and C_mt are the motors' in every case (docs/REPRODUCTION.md, reading 12, E34,
+/// E37).
+enum class TorqueCost { joint_motors, network_outputs, motors_and_limits };
 constexpr auto enum_names(TorqueCost) {
   return std::array{std::pair{TorqueCost::joint_motors, "joint_motors"},
-                    std::pair{TorqueCost::network_outputs, "network_outputs"}};
+                    std::pair{TorqueCost::network_outputs, "network_outputs"},
+                    std::pair{TorqueCost::motors_and_limits, "motors_and_limits"}};
 }
 
 /// Everything about a trial except the controller and the terrain seed: the shared rules
