@@ -29,8 +29,7 @@ void check_trial_config(const TrialConfig& c, const YamlDoc& doc, const std::str
     fail_at_key(doc, prefix + "model." + lim, "min <= max", "min > max");
   if (c.count_limit_torques && c.torque_cost != TorqueCost::joint_motors)
     fail_at_key(doc, prefix + "torque_cost", "joint_motors when count_limit_torques is true",
-                c.torque_cost == TorqueCost::network_outputs ? "network_outputs"
-                                                             : "motors_and_limits");
+                enum_name(c.torque_cost));
   check_trial_rules(
       c, c.integrator.dt_s, "integrator.dt", doc, prefix,
       [](const std::string& preset) { (void)terrain::load_terrain_preset(preset); },
