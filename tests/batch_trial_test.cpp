@@ -106,59 +106,51 @@ void expect_batched_trials_are_run_trials(const TrialConfig& cfg) {
   }
 }
 
-TEST(BatchTrial, EveryTrialGetsRunTrialsBitsOnEveryTargetAndLaneCount) {
-  TrialConfig cfg;
-  cfg.torque_budget_Nms = 600;  // short trials of very different lengths
-  cfg.time_cap_s = 4.0;
-  expect_batched_trials_are_run_trials(cfg);
-}
+// A trial config of short trials of very different lengths, with one of the keys that change
+// what the lanes compute set away from its default (or none: the defaults)
+struct ConfigVariant {
+  const char* name;
+  void (*set)(TrialConfig&);
+};
 
-// the limits' torques in the accounting (count_limit_torques) come from the lanes' own states
-TEST(BatchTrial, TrialsThatCountTheLimitTorquesGetRunTrialsBitsToo) {
+class BatchTrialVariant : public ::testing::TestWithParam<ConfigVariant> {};
+
+TEST_P(BatchTrialVariant, EveryTrialGetsRunTrialsBitsOnEveryTargetAndLaneCount) {
   TrialConfig cfg;
   cfg.torque_budget_Nms = 600;
   cfg.time_cap_s = 4.0;
-  cfg.count_limit_torques = true;
+  GetParam().set(cfg);
   expect_batched_trials_are_run_trials(cfg);
 }
 
-// the limits' damper on approach only (model.*_limit.damping) runs in the lanes as in the scalar step
-TEST(BatchTrial, TrialsWithApproachOnlyLimitDampingGetRunTrialsBitsToo) {
-  TrialConfig cfg;
-  cfg.torque_budget_Nms = 600;
-  cfg.time_cap_s = 4.0;
-  for (auto* lim : {&cfg.model.hip_limit, &cfg.model.knee_limit, &cfg.model.ankle_limit})
-    lim->damping = model2d::LimitDamping::approach;
-  expect_batched_trials_are_run_trials(cfg);
-}
-
-// the contact damper that may pull (model.contact.damper: push_pull) runs in the lanes as in the
-// scalar step
-TEST(BatchTrial, TrialsWithAPushPullContactDamperGetRunTrialsBitsToo) {
-  TrialConfig cfg;
-  cfg.torque_budget_Nms = 600;
-  cfg.time_cap_s = 4.0;
-  cfg.model.contact.damper = model2d::ContactDamper::push_pull;
-  expect_batched_trials_are_run_trials(cfg);
-}
-
-// the torque cost of the network outputs (torque_cost: network_outputs) reads each lane's roles
-TEST(BatchTrial, TrialsThatCostTheNetworkOutputsGetRunTrialsBitsToo) {
-  TrialConfig cfg;
-  cfg.torque_budget_Nms = 600;
-  cfg.time_cap_s = 4.0;
-  cfg.torque_cost = TorqueCost::network_outputs;
-  expect_batched_trials_are_run_trials(cfg);
-}
-
-// the motors and the limits paid apart (torque_cost: motors_and_limits) from each lane's state
-TEST(BatchTrial, TrialsThatPayTheLimitsApartGetRunTrialsBitsToo) {
-  TrialConfig cfg;
-  cfg.torque_budget_Nms = 600;
-  cfg.time_cap_s = 4.0;
-  cfg.torque_cost = TorqueCost::motors_and_limits;
-  expect_batched_trials_are_run_trials(cfg);
-}
+INSTANTIATE_TEST_SUITE_P(
+    BatchTrial, BatchTrialVariant,
+    ::testing::Values(
+        ConfigVariant{"Defaults", [](TrialConfig&) {}},
+        // the limits' torques in the accounting come from the lanes' own states
+        ConfigVariant{"CountLimitTorques", [](TrialConfig& c) { c.count_limit_torques = true; }},
+        // the limits' damper on approach only runs in the lanes as in the scalar step
+        ConfigVariant{"ApproachOnlyLimitDamping",
+                      [](TrialConfig& c) {
+                        for (auto* lim : {&c.model.hip_limit, &c.model.knee_limit,
+                                          &c.model.ankle_limit})
+                          lim->damping = model2d::LimitDamping::approach;
+                      }},
+        // the contact damper that may pull runs in the lanes as in the scalar step
+        ConfigVariant{"PushPullContactDamper",
+                      [](TrialConfig& c) { c.model.contact.damper = model2d::ContactDamper::push_pull; }},
+        // the torque cost of the network outputs reads each lane's roles
+        ConfigVariant{"NetworkOutputTorqueCost",
+                      [](TrialConfig& c) { c.torque_cost = TorqueCost::network_outputs; }},
+        // the motors and the limits paid apart, from each lane's state
+        ConfigVariant{"MotorsAndLimitsTorqueCost",
+                      [](TrialConfig& c) { c.torque_cost = TorqueCost::motors_and_limits; }},
+        // the previous stance leg keeps its role in double stance, lane by lane
+        ConfigVariant{"PreviousStanceInDoubleStance",
+                      [](TrialConfig& c) {
+                        c.double_stance_roles = control::DoubleStanceRule::previous;
+                      }}),
+    [](const ::testing::TestParamInfo<ConfigVariant>& variant) { return std::string(variant.param.name); });
 
 TEST(BatchTrial, RunnerAndEvaluatorsGiveTheSameOutcomesWithSimdAutoAndOff) {
   TrialConfig on;

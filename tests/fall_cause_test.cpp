@@ -234,8 +234,9 @@ TEST(FallCause, TheShipped2dWinnersFlightFallsAreMostlyTrips) {
   for (const auto& o : out) {
     SCOPED_TRACE(enum_name(o.reason));
     expect_cause_agrees_with_end_reason(o);
-    if (o.fall_cause != FallCause::trip && o.reason == EndReason::hip_low)
+    if (o.fall_cause != FallCause::trip && o.reason == EndReason::hip_low) {
       EXPECT_EQ(o.fall_cause, FallCause::collapse);
+    }
     EXPECT_EQ(o.stance_phases, o.heel_strikes + 2);  // both feet down at the start
     falls += o.fell ? 1 : 0;
     if (o.reason == EndReason::flight) {

@@ -46,15 +46,16 @@ TEST(TrialRules, BothTrialConfigsReadTheSharedKeysAlike) {
 TEST(TrialRules, ResolvedConfigsKeepTheirKeyOrder) {
   // the order of every resolved config written before the rules were shared (run directories
   // and eval outputs are compared byte for byte); keys added since go where their visit() puts
-  // them (count_limit_torques, session 12: after joint_limits; torque_cost, session 16)
+  // them (count_limit_torques, session 12: after joint_limits; torque_cost, session 16;
+  // double_stance_roles, a shared rule, session 18: after stall)
   EXPECT_EQ(written_keys(TrialConfig{}),
             (std::vector<std::string>{"model", "terrain", "torque_budget", "time_cap",
-                                      "work_budget", "stall", "joint_limits",
+                                      "work_budget", "stall", "double_stance_roles", "joint_limits",
                                       "count_limit_torques", "torque_cost", "integrator",
                                       "fall", "start", "simd"}));
   EXPECT_EQ(written_keys(trial3d::Trial3dConfig{}),
             (std::vector<std::string>{"model", "terrain", "torque_budget", "time_cap", "stall",
-                                      "fall", "start"}));
+                                      "double_stance_roles", "fall", "start"}));
 }
 
 TEST(TrialRules, TimeCapStepsAndItsCheckNameTheWalkersStep) {

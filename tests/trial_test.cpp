@@ -140,6 +140,33 @@ TEST(Roles, SwapWhenTheTrailingFootLifts) {
   EXPECT_FALSE(r.double_stance);
 }
 
+TEST(Roles, UnderThePreviousRuleAFootDownBehindStaysTheSwingFoot) {
+  using control::DoubleStanceRule;
+  for (Leg prev : {Leg::left, Leg::right}) {
+    // the swing foot scuffs the ground 0.3 m behind the stance foot: the words as written give it
+    // the stance role, the gait-phase reading leaves both roles as they were
+    const double stance_x = 0.5, swing_x = 0.2;
+    const double left_x = prev == Leg::left ? stance_x : swing_x;
+    const double right_x = prev == Leg::left ? swing_x : stance_x;
+    const auto as_written = control::assign_roles(true, true, left_x, right_x, prev);
+    EXPECT_EQ(as_written.stance, control::other(prev));
+    const auto kept =
+        control::assign_roles(true, true, left_x, right_x, prev, DoubleStanceRule::previous);
+    EXPECT_EQ(kept.stance, prev);
+    EXPECT_TRUE(kept.double_stance);
+    // a touchdown ahead: both rules keep the trailing (previous) stance leg
+    EXPECT_EQ(control::assign_roles(true, true, right_x, left_x, prev, DoubleStanceRule::previous)
+                  .stance,
+              control::assign_roles(true, true, right_x, left_x, prev).stance);
+    // and once the stance foot lifts, the foot still down is the stance foot under either rule
+    const bool left_down = prev != Leg::left;
+    const auto lifted = control::assign_roles(left_down, !left_down, left_x, right_x, prev,
+                                              DoubleStanceRule::previous);
+    EXPECT_EQ(lifted.stance, control::other(prev));
+    EXPECT_FALSE(lifted.double_stance);
+  }
+}
+
 TEST(Roles, TheTrialUsesTheContactsOfThePreviousStep) {
   // the paper-gain walker topples forward: feet lift and land, roles change
   Recorder rec;
@@ -158,6 +185,48 @@ TEST(Roles, TheTrialUsesTheContactsOfThePreviousStep) {
     ASSERT_EQ(rec.rows[k].roles.double_stance, want.double_stance) << k;
     stance = want.stance;
   }
+}
+
+// Whether the recorded trial (under the rule as written) ever moved the stance role to the other
+// leg while both feet were down: a foot that touched down behind the stance foot.
+bool switched_in_double_stance(const Recorder& rec) {
+  for (std::size_t k = 1; k < rec.rows.size(); ++k)
+    if (rec.rows[k].roles.double_stance && rec.rows[k].roles.stance != rec.rows[k - 1].roles.stance)
+      return true;
+  return false;
+}
+
+TEST(Roles, ThePreviousRuleChangesExactlyTheTrialsWithAFootDownBehind) {
+  // two shipped LPD walkers on rough terrain: lpd_seed3 starts its gait with a foot sliding back
+  // while both are down (the rule as written hands it the stance role), lpd_seed2 never puts a
+  // foot down behind the other (docs/REPRODUCTION.md, E39)
+  TrialConfig as_written;
+  as_written.time_cap_s = 6.0;
+  TrialConfig kept = as_written;
+  kept.double_stance_roles = control::DoubleStanceRule::previous;
+  const auto params = trial_terrain_params(as_written);
+  int with_switch = 0, changed = 0, without_switch = 0;
+  for (const char* name : {"lpd_seed2", "lpd_seed3"}) {
+    const Genotype g = walker::load_genotype(std::string(LRWALK_SOURCE_DIR) +
+                                             "/configs/genotypes/paper2d/" + name + ".yaml");
+    for (int i = 0; i < 6; ++i) {
+      const terrain::Profile ground = trial_terrain(params, 5, i);
+      Recorder rec;
+      const TrialOutcome a = run(g, as_written, ground, &rec);
+      const TrialOutcome b = run(g, kept, ground);
+      if (switched_in_double_stance(rec)) {
+        ++with_switch;
+        if (!same_bits(a.sim_time_s, b.sim_time_s) || !same_bits(a.fitness_m, b.fitness_m))
+          ++changed;
+      } else {
+        ++without_switch;
+        expect_same_outcome(a, b, i);  // the rules agree wherever no foot came down behind
+      }
+    }
+  }
+  EXPECT_GT(without_switch, 0);
+  EXPECT_GT(with_switch, 0);
+  EXPECT_GT(changed, 0);
 }
 
 // ---- accounting (Eq. 4, Section 3.3) ------------------------------------------------------------

@@ -72,7 +72,7 @@ bool Trial2dStepper::begin_step(const std::array<double, 2>& ankle_x) {
   fall_cause_.after_step({s_.t_s, dt_, {fc_.left, fc_.right}, stance_, {s_.q[kKneeL], s_.q[kKneeR]},
                           ankle_x, s_.q[kY]});
   roles_ = control::assign_roles(fc_.left, fc_.right, fc_.left_ankle_x_m, fc_.right_ankle_x_m,
-                                 stance_);
+                                 stance_, cfg_.double_stance_roles);
   if (roles_.flight) {  // Section 2.4: a flight phase is a fall (after the grace, if any)
     if (airborne_s_ >= cfg_.fall.flight_grace_s) {
       reason_ = EndReason::flight;

@@ -141,7 +141,8 @@ TrialOutcome run_trial3d(const control::LinearReactiveController& controller,
     const bool left = start ? cfg.start.pose.left_stance : foot_down(r, 0);
     const bool right = start ? !cfg.start.pose.left_stance : foot_down(r, 1);
     const control::Roles roles = control::assign_roles(
-        left, right, r.ankle_position[0].x(), r.ankle_position[1].x(), stance);
+        left, right, r.ankle_position[0].x(), r.ankle_position[1].x(), stance,
+        cfg.double_stance_roles);
     flight_s = roles.flight ? flight_s + dt : 0.0;
     if (roles.flight && flight_s > fall.max_flight_s) {
       reason = EndReason::flight;

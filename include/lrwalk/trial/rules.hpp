@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "lrwalk/control/roles.hpp"
 #include "lrwalk/core/config.hpp"
 
 namespace lrwalk::trial {
@@ -50,10 +51,13 @@ struct TrialRules {
   double torque_budget_Nms = 1000;  ///< C_tau, N m s, > 0 (Section 2.7.3)
   double time_cap_s = 60;           ///< s, > 0: a walker that never spends its budget ends here
   StallConfig stall;
+  /// Which leg is the stance leg while both feet touch (Section 2.4; control/roles.hpp): the
+  /// trailing one (the default, the words as written) or the previous stance leg
+  control::DoubleStanceRule double_stance_roles = control::DoubleStanceRule::trailing;
 
   /// Visits the rules' keys in the order of a trial config file: terrain, torque_budget,
   /// time_cap, then the walker's own keys that sit among them (`between(v)`: the 2D work
-  /// budget), then stall.
+  /// budget), then stall and double_stance_roles.
   template <class V, class Between>
   void visit_rules(V& v, Between between) {
     v("terrain", terrain);
@@ -61,6 +65,7 @@ struct TrialRules {
     v("time_cap", time_cap_s, above(0, "s"));
     between(v);
     v("stall", stall);
+    v("double_stance_roles", double_stance_roles);
   }
   template <class V>
   void visit_rules(V& v) {
