@@ -178,5 +178,18 @@ TEST(Golden, ShippedPaper3dSilWinnerOfSeed2) {
   expect_3d("configs/genotypes/paper3d/sil_seed2.yaml", {"time_cap=6"}, sil);
 }
 
+// the curriculum stage's tournament winner of docs/results/paper3d/seed1 (session 18), on the
+// tournament terrain it was chosen on
+TEST(Golden, ShippedPaper3dCurriculumWinner) {
+  const Golden rough[] = {
+      {9.330579594046961, 148.46694656041194, 6.000000000000338, trial::EndReason::time_cap},
+      {9.25677544371342, 148.9586687928291, 6.000000000000338, trial::EndReason::time_cap},
+      {9.491498390707877, 148.5167650072824, 6.000000000000338, trial::EndReason::time_cap}};
+  // lrwalk eval configs/genotypes/paper3d/rough_best.yaml -c configs/trial/paper3d.yaml -n 3
+  //   --seed 5 --set time_cap=6 --set terrain.preset=tournament_3d
+  expect_3d("configs/genotypes/paper3d/rough_best.yaml",
+            {"time_cap=6", "terrain.preset=tournament_3d"}, rough);
+}
+
 }  // namespace
 }  // namespace lrwalk
