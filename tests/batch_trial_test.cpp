@@ -138,7 +138,9 @@ INSTANTIATE_TEST_SUITE_P(
                       }},
         // the contact damper that may pull runs in the lanes as in the scalar step
         ConfigVariant{"PushPullContactDamper",
-                      [](TrialConfig& c) { c.model.contact.damper = model2d::ContactDamper::push_pull; }},
+                      [](TrialConfig& c) {
+                        c.model.contact.damper = model2d::ContactDamper::push_pull;
+                      }},
         // the torque cost of the network outputs reads each lane's roles
         ConfigVariant{"NetworkOutputTorqueCost",
                       [](TrialConfig& c) { c.torque_cost = TorqueCost::network_outputs; }},
@@ -150,7 +152,9 @@ INSTANTIATE_TEST_SUITE_P(
                       [](TrialConfig& c) {
                         c.double_stance_roles = control::DoubleStanceRule::previous;
                       }}),
-    [](const ::testing::TestParamInfo<ConfigVariant>& variant) { return std::string(variant.param.name); });
+    [](const ::testing::TestParamInfo<ConfigVariant>& variant) {
+      return std::string(variant.param.name);
+    });
 
 TEST(BatchTrial, RunnerAndEvaluatorsGiveTheSameOutcomesWithSimdAutoAndOff) {
   TrialConfig on;

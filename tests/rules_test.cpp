@@ -50,9 +50,9 @@ TEST(TrialRules, ResolvedConfigsKeepTheirKeyOrder) {
   // double_stance_roles, a shared rule, session 18: after stall)
   EXPECT_EQ(written_keys(TrialConfig{}),
             (std::vector<std::string>{"model", "terrain", "torque_budget", "time_cap",
-                                      "work_budget", "stall", "double_stance_roles", "joint_limits",
-                                      "count_limit_torques", "torque_cost", "integrator",
-                                      "fall", "start", "simd"}));
+                                      "work_budget", "stall", "double_stance_roles",
+                                      "joint_limits", "count_limit_torques", "torque_cost",
+                                      "integrator", "fall", "start", "simd"}));
   EXPECT_EQ(written_keys(trial3d::Trial3dConfig{}),
             (std::vector<std::string>{"model", "terrain", "torque_budget", "time_cap", "stall",
                                       "double_stance_roles", "fall", "start"}));

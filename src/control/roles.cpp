@@ -3,7 +3,8 @@
 namespace lrwalk::control {
 
 Roles assign_roles(bool left_contact, bool right_contact, double left_ankle_x_m,
-                   double right_ankle_x_m, Leg previous_stance, DoubleStanceRule rule, double hysteresis_m) {
+                   double right_ankle_x_m, Leg previous_stance, DoubleStanceRule rule,
+                   double hysteresis_m) {
   Roles r;
   r.stance = previous_stance;
   if (left_contact && right_contact) {
